@@ -1,0 +1,33 @@
+// Subcommand registry of the `kittwin` program. Each src/app/cmd_<name>.cc registers itself with
+// KITTWIN_COMMAND(name, setup): setup adds the subcommand's options to a CLI11 App and returns
+// the function that runs it. Exit codes: 0 success, 1 failure, 2 bad input (InputError).
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace kittwin::app {
+
+using RunFn = std::function<int()>;
+using SetupFn = std::function<RunFn(CLI::App&)>;
+
+struct CommandEntry {
+  std::string name;
+  std::string description;
+  SetupFn setup;
+};
+
+std::vector<CommandEntry>& CommandRegistry();
+
+struct CommandRegistrar {
+  CommandRegistrar(std::string name, std::string description, SetupFn setup) {
+    CommandRegistry().push_back({std::move(name), std::move(description), std::move(setup)});
+  }
+};
+
+}  // namespace kittwin::app
+
+#define KITTWIN_COMMAND(ident, name, description, setup) \
+  static ::kittwin::app::CommandRegistrar kittwin_command_##ident(name, description, setup)

@@ -1,0 +1,62 @@
+// The kittwin command: a thin shell that wires the libraries together. Exceptions are caught
+// here only: bad input exits 2 with its message, any other failure exits 1.
+#include <malloc.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <exception>
+#include <map>
+
+#include "app/command.h"
+#include "common/error.h"
+#include "common/log.h"
+
+namespace kittwin::app {
+std::vector<CommandEntry>& CommandRegistry() {
+  static std::vector<CommandEntry> registry;
+  return registry;
+}
+}  // namespace kittwin::app
+
+int main(int argc, char** argv) {
+  // llvmpipe page-faults every frame when glibc trims the heap (docs/performance.md).
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  using namespace kittwin;
+  CLI::App cli{"kittwin: a digital twin of a vision-based robotic kitting cell"};
+  cli.require_subcommand(1);
+  cli.set_version_flag("--version", "kittwin 0.1");
+  bool verbose = false;
+  cli.add_flag("-v,--verbose", verbose, "Log progress to stderr");
+
+  auto& registry = app::CommandRegistry();
+  std::sort(registry.begin(), registry.end(),
+            [](const auto& a, const auto& b) { return a.name < b.name; });
+  std::map<CLI::App*, app::RunFn> runs;
+  for (auto& entry : registry) {
+    CLI::App* sub = cli.add_subcommand(entry.name, entry.description);
+    runs[sub] = entry.setup(*sub);
+  }
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return cli.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return cli.exit(e);
+  } catch (const CLI::ParseError& e) {
+    cli.exit(e);
+    return 2;
+  }
+  if (verbose) SetLogLevel(LogLevel::kInfo);
+  try {
+    for (auto& [sub, run] : runs) {
+      if (sub->parsed()) return run();
+    }
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "kittwin: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "kittwin: failed: %s\n", e.what());
+    return 1;
+  }
+  return 1;
+}

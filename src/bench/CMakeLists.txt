@@ -1,0 +1,1 @@
+# kittwin_bench: not written yet.

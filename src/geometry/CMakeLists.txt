@@ -1,0 +1,1 @@
+# kittwin_geometry: not written yet.

@@ -1,0 +1,1 @@
+# kittwin_physics: not written yet.

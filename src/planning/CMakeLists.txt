@@ -1,0 +1,1 @@
+# kittwin_planning: not written yet.

@@ -1,0 +1,1 @@
+# kittwin_render: not written yet.

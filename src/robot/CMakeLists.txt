@@ -1,0 +1,1 @@
+# kittwin_robot: not written yet.

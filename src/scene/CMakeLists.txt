@@ -1,0 +1,1 @@
+# kittwin_scene: not written yet.

@@ -1,0 +1,1 @@
+# kittwin_task: not written yet.

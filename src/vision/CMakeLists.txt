@@ -1,0 +1,1 @@
+# kittwin_vision: not written yet.
