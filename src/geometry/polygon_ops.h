@@ -1,0 +1,108 @@
+// Operations on 2D outlines (geometry/polygon.h), metres. Offsets, unions and differences go
+// through Clipper on a 1 nm integer grid; the convex partition is exact (ear-clipping
+// triangulation with hole bridging, then Hertel-Mehlhorn merging). Bad outlines throw InputError.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "geometry/polygon.h"
+
+namespace kittwin::geometry {
+
+/// Signed area (m^2) of a ring: positive when counter-clockwise.
+double SignedArea(const Ring& ring);
+
+/// Area (m^2) of a polygon: |outer| minus |holes|, whatever the ring orientations.
+double Area(const Polygon& polygon);
+
+/// Area centroid of a polygon (holes subtracted). The polygon must have non-zero area.
+Eigen::Vector2d Centroid(const Polygon& polygon);
+
+/// Returns a copy with the outer ring counter-clockwise and every hole clockwise, consecutive
+/// duplicate points and a repeated closing point removed.
+Polygon Normalized(const Polygon& polygon);
+
+/// Checks that `polygon` is usable: >= 3 points per ring, non-zero area, no self-intersection,
+/// holes strictly inside the outer ring and disjoint. Returns "" when fine, else the reason.
+std::string ValidatePolygon(const Polygon& polygon);
+
+/// Offsets a polygon by `delta_m` (outward when > 0, inward when < 0) with round joins whose
+/// chords deviate at most `arc_tolerance_m` from the true arc (arc vertices lie on the arc, so
+/// the result lies inside the exact offset by at most that). Holes shrink when delta_m > 0.
+/// If the result falls apart into several polygons, the one with the largest area is returned;
+/// if nothing is left, an empty Polygon (no outer points).
+Polygon Offset(const Polygon& polygon, double delta_m, double arc_tolerance_m = 1e-5);
+
+/// As Offset, but returns every resulting polygon (largest first).
+std::vector<Polygon> OffsetAll(const Polygon& polygon, double delta_m,
+                               double arc_tolerance_m = 1e-5);
+
+/// Union of polygons (non-zero fill), as outer rings with their holes, largest first.
+std::vector<Polygon> Union(const std::vector<Polygon>& polygons);
+
+/// `subject` minus the union of `clips`, largest first.
+std::vector<Polygon> Difference(const std::vector<Polygon>& subject,
+                                const std::vector<Polygon>& clips);
+
+/// Intersection of `a` and `b`, largest first.
+std::vector<Polygon> Intersection(const std::vector<Polygon>& a, const std::vector<Polygon>& b);
+
+/// Triangulation of a polygon (holes allowed) by ear clipping with hole bridging. Each triangle
+/// is three indices, counter-clockwise, into PolygonVertices(polygon) (the outer ring's points,
+/// then each hole's in order). Throws InputError if the polygon cannot be triangulated.
+std::vector<Eigen::Vector3i> Triangulate(const Polygon& polygon);
+
+/// The outer ring's points followed by each hole's points: the index space of Triangulate.
+std::vector<Eigen::Vector2d> PolygonVertices(const Polygon& polygon);
+
+/// An exact partition of the polygon (holes allowed) into convex, counter-clockwise rings:
+/// the pieces do not overlap and their union is the polygon (their areas sum to Area()).
+/// Triangulate, then merge neighbours greedily (longest shared diagonal first) while the merge
+/// stays convex (Hertel-Mehlhorn: at most 4x the minimum number of pieces).
+std::vector<Ring> ConvexPieces(const Polygon& polygon);
+
+/// True if the ring is convex (collinear points allowed) and counter-clockwise.
+bool IsConvex(const Ring& ring, double tolerance_m = 1e-12);
+
+/// True if `point` lies inside the polygon or on its boundary (inside outer, outside holes).
+bool Contains(const Polygon& polygon, const Eigen::Vector2d& point);
+
+/// True if every point of `inner` is inside `outer` (Contains) and no edge of `inner` crosses
+/// the boundary of `outer`.
+bool RingInside(const Ring& inner, const Polygon& outer);
+
+/// Distance (m) from `point` to the nearest point of the polygon's boundary (any ring).
+double DistanceToBoundary(const Polygon& polygon, const Eigen::Vector2d& point);
+
+/// The polygon moved by the planar rigid transform X (rotation then translation).
+Polygon Transformed(const Polygon& polygon, const Eigen::Isometry2d& X);
+Ring Transformed(const Ring& ring, const Eigen::Isometry2d& X);
+
+/// Planar rigid transform from a translation (m) and a yaw (rad).
+Eigen::Isometry2d Pose2(double x, double y, double yaw);
+
+/// Axis-aligned bounds of a polygon's outer ring.
+Eigen::AlignedBox2d Bounds(const Polygon& polygon);
+
+/// Principal axes of the polygon's area (second moments about the centroid): `major_angle_rad`
+/// is the direction of largest extent; `major_width_m` and `minor_width_m` are the polygon's
+/// extents along the major and minor axes (the minor one is what a gripper closes across).
+struct PrincipalAxes {
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+  double major_angle_rad = 0.0;
+  double major_width_m = 0.0;
+  double minor_width_m = 0.0;
+};
+PrincipalAxes ComputePrincipalAxes(const Polygon& polygon);
+
+/// The yaw (rad, in [0, pi/2)) that makes the polygon's axis-aligned bounding box smallest in
+/// area, found over the outer ring's convex-hull edge directions.
+double MinAreaRectangleYaw(const Polygon& polygon);
+
+/// Convex hull of points, counter-clockwise, without collinear points.
+Ring ConvexHull(const std::vector<Eigen::Vector2d>& points);
+
+}  // namespace kittwin::geometry
