@@ -1,0 +1,6 @@
+#include "scene/parts.h"
+
+#include "common/error.h"
+
+namespace kittwin::scene {
+}  // namespace kittwin::scene
