@@ -1,3 +1,4 @@
 # Render tests: OSMesa under ASan is slow and reports Mesa's own leaks, so the renderer-based
 # tests are integration tests (they run in Release in tools/test).
 kittwin_add_test(renderer_test SOURCES renderer_test.cc DEPS kittwin_render LABELS integration)
+kittwin_add_test(sensor_model_test SOURCES sensor_model_test.cc DEPS kittwin_render LABELS integration)
