@@ -479,7 +479,9 @@ std::string ValidatePolygon(const Polygon& polygon) {
 
 std::vector<Polygon> OffsetAll(const Polygon& polygon, double delta_m, double arc_tolerance_m) {
   const Polygon p = Normalized(polygon);
-  cl::ClipperOffset offset(2.0, std::max(arc_tolerance_m, 1e-9) * kScale);
+  // Clipper's chords sag up to ~2x its ArcTolerance (measured: 21 um at 10 um, delta 2.25 mm),
+  // so ask for 0.4x to honour the documented bound.
+  cl::ClipperOffset offset(2.0, 0.4 * std::max(arc_tolerance_m, 1e-9) * kScale);
   offset.AddPaths(ToPaths(p), cl::jtRound, cl::etClosedPolygon);
   cl::PolyTree tree;
   offset.Execute(tree, delta_m * kScale);
