@@ -1,0 +1,240 @@
+#include "bench/results_files.h"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "bench/svg_plot.h"
+#include "common/file_io.h"
+
+namespace kittwin::bench {
+
+namespace {
+
+using ojson = nlohmann::ordered_json;
+
+std::string Fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
+  return buf;
+}
+
+std::string Pct(double rate) { return Fixed(100.0 * rate, 2); }
+
+std::string CsvField(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string Pair(const std::vector<double>& v, int k) {
+  return v.size() == 2 ? Fixed(v[k], 6) : std::string();
+}
+
+// The paper's experiment (section 4, Tables 1-3): object No.k is the scene's part k-1 when the
+// scene has the paper's seven parts.
+struct PaperPart {
+  int mismatches, angle, position;
+};
+constexpr PaperPart kPaperParts[7] = {{1, 0, 5}, {9, 0, 8}, {0, 0, 0}, {0, 2, 5},
+                                      {5, 0, 4}, {0, 2, 6}, {1, 5, 13}};
+
+}  // namespace
+
+std::string AttemptsCsv(const RunLog& log) {
+  std::ostringstream s;
+  s << "iteration,order,part,part_name,hole,match_correct,planner,replans,grasps,"
+       "slip_measured_x_m,slip_measured_y_m,slip_true_x_m,slip_true_y_m,position_error_m,"
+       "angle_error_rad,fully_inside,success,cause,sim_s,wall_s,note\n";
+  for (const auto& a : log.attempts) {
+    s << a.iteration << ',' << a.order << ',' << a.part << ',' << CsvField(a.part_name) << ','
+      << a.hole << ',' << (a.match_correct ? 1 : 0) << ',' << CsvField(a.planner) << ','
+      << a.replans << ',' << a.grasps << ',' << Pair(a.slip_measured_m, 0) << ','
+      << Pair(a.slip_measured_m, 1) << ',' << Pair(a.slip_true_m, 0) << ','
+      << Pair(a.slip_true_m, 1) << ',' << Fixed(a.position_error_m, 6) << ','
+      << Fixed(a.angle_error_rad, 6) << ',' << (a.fully_inside ? 1 : 0) << ','
+      << (a.success() ? 1 : 0) << ',' << ToString(a.cause) << ',' << Fixed(a.sim_s, 3) << ','
+      << Fixed(a.wall_s, 3) << ',' << CsvField(a.note) << '\n';
+  }
+  return s.str();
+}
+
+std::string ReportMarkdown(const RunInfo& info, const RunLog& log, const ojson& sm) {
+  std::ostringstream s;
+  const bool paper_set = info.part_names.size() == 7;
+  const auto& parts = info.part_names;
+  const ojson& pp = sm["per_part"];
+  s << "# kittwin benchmark: " << info.scene_name << "\n\n"
+    << "Scene `" << info.scene << "`, strategy `" << info.strategy << "`, seed " << info.seed
+    << ", " << sm["iterations"].get<int>() << " of " << info.iterations
+    << " iterations complete, " << sm["attempts"].get<int>() << " attempts";
+  if (sm["broken_iterations"].get<int>() > 0) {
+    s << " (" << sm["broken_iterations"].get<int>() << " iterations broken: see attempts.jsonl)";
+  }
+  s << ".\nThe paper's numbers are from Rofalis et al. 2016, section 4 (50 iterations, 350 "
+       "attempts). Wall-clock figures are in timing.json.\n\n";
+
+  // Table 1.
+  const int correct = sm["matching"]["correct"], total = sm["matching"]["total"];
+  s << "## Table 1: matching\n\n"
+    << "| | twin | paper |\n|---|---|---|\n"
+    << "| correct matches | " << correct << " | 334 |\n"
+    << "| wrong matches | " << total - correct << " | 16 |\n"
+    << "| total | " << total << " | 350 |\n"
+    << "| rate (%) | " << Pct(sm["matching"]["rate"].get<double>()) << " | 95.43 |\n\n"
+    << "Wrong matches by part:\n\n| part | twin | paper |\n|---|---|---|\n";
+  for (size_t i = 0; i < parts.size(); ++i) {
+    const ojson& p = pp[parts[i]];
+    const int wrong = p["matching"]["total"].get<int>() - p["matching"]["correct"].get<int>();
+    s << "| " << parts[i] << " | " << wrong << " | "
+      << (paper_set ? std::to_string(kPaperParts[i].mismatches) : "-") << " |\n";
+  }
+
+  // Table 2.
+  const ojson& ov = sm["overall"];
+  const ojson& gp = sm["grasp_place"];
+  s << "\n## Table 2: overall performance (planner failures left out)\n\n"
+    << "| assessed modules | twin success / attempts | twin rate (%) | Wilson 95% (%) | paper "
+       "success / attempts | paper rate (%) |\n|---|---|---|---|---|---|\n"
+    << "| match, grasp, place | " << ov["success"].get<int>() << " / " << ov["attempts"].get<int>()
+    << " | " << Pct(ov["rate"].get<double>()) << " | " << Pct(ov["wilson95"][0].get<double>())
+    << "-" << Pct(ov["wilson95"][1].get<double>()) << " | 212 / 278 | 76.26 |\n"
+    << "| grasp, place | " << gp["success"].get<int>() << " / " << gp["attempts"].get<int>()
+    << " | " << Pct(gp["rate"].get<double>()) << " | " << Pct(gp["wilson95"][0].get<double>())
+    << "-" << Pct(gp["wilson95"][1].get<double>()) << " | 212 / 262 | 80.92 |\n\n"
+    << "Planner failures: twin " << sm["planner_failures"].get<int>() << " of "
+    << sm["attempts"].get<int>() << ", paper 72 of 350.\n\n";
+
+  // Table 3.
+  s << "## Table 3: misplacements by part\n\n"
+    << "| part | position (twin) | position (paper) | angle (twin) | angle (paper) |\n"
+       "|---|---|---|---|---|\n";
+  int pos_total = 0, ang_total = 0;
+  for (size_t i = 0; i < parts.size(); ++i) {
+    const ojson& f = pp[parts[i]]["failures"];
+    pos_total += f["position"].get<int>();
+    ang_total += f["angle"].get<int>();
+    s << "| " << parts[i] << " | " << f["position"].get<int>() << " | "
+      << (paper_set ? std::to_string(kPaperParts[i].position) : "-") << " | "
+      << f["angle"].get<int>() << " | "
+      << (paper_set ? std::to_string(kPaperParts[i].angle) : "-") << " |\n";
+  }
+  s << "| total | " << pos_total << " | 41 | " << ang_total << " | 9 |\n\n";
+  if (paper_set) s << "The paper's object No.k is the scene's k-th part.\n\n";
+
+  // Failure causes.
+  s << "## Failure causes\n\n| cause | attempts |\n|---|---|\n";
+  for (auto it = sm["failures"].begin(); it != sm["failures"].end(); ++it) {
+    s << "| " << it.key() << " | " << it.value().get<int>() << " |\n";
+  }
+  s << "\nThe scorer checks, in order: broken (the iteration threw), planner (no path), mismatch "
+       "(wrong hole), grasp_lost (the part is not in the box), angle (the part would not fit the "
+       "pocket at its final yaw even centred), position (it would, but a corner is out), other.\n\n";
+
+  // Per part.
+  s << "## Per part (planner failures left out)\n\n"
+    << "| part | attempts | success | rate (%) | Wilson 95% (%) | mean position error (mm) | "
+       "mean angle error (deg) |\n|---|---|---|---|---|---|---|\n";
+  for (const auto& name : parts) {
+    const ojson& p = pp[name];
+    const ojson& o = p["overall"];
+    s << "| " << name << " | " << o["attempts"].get<int>() << " | " << o["success"].get<int>()
+      << " | " << Pct(o["rate"].get<double>()) << " | " << Pct(o["wilson95"][0].get<double>())
+      << "-" << Pct(o["wilson95"][1].get<double>()) << " | "
+      << Fixed(p["errors"]["position_error_mm"]["mean"].get<double>(), 2) << " | "
+      << Fixed(p["errors"]["angle_error_deg"]["mean"].get<double>(), 2) << " |\n";
+  }
+  const ojson& er = sm["errors"];
+  s << "\nTrue slip between the two grasps: mean "
+    << Fixed(er["true_slip_mm"]["mean"].get<double>(), 2) << " mm, max "
+    << Fixed(er["true_slip_mm"]["max"].get<double>(), 2)
+    << " mm; error of the task's measurement of it: mean "
+    << Fixed(er["slip_measurement_error_mm"]["mean"].get<double>(), 2) << " mm.\n\n";
+
+  s << "## Plots\n\n"
+    << "![success by part](plots/per_part_success.svg)\n\n"
+    << "![failure causes](plots/failures.svg)\n\n"
+    << "![position error](plots/position_error.svg)\n\n";
+
+  s << "## Pictures\n\n";
+  bool any = false;
+  for (const auto& r : log.iterations) {
+    for (const auto& pic : r.pictures) {
+      s << "- iteration " << r.iteration << ": ![" << pic << "](" << pic << ")\n";
+      any = true;
+    }
+  }
+  if (!any) s << "No pictures were saved in this run.\n";
+  return s.str();
+}
+
+ojson TimingJson(const RunLog& log, const TimingInfo& timing) {
+  ojson j;
+  double wall = 0, sim = 0, attempts_wall = 0;
+  std::map<std::string, double> stages;
+  for (const auto& r : log.iterations) {
+    wall += r.wall_s;
+    sim += r.sim_s;
+    for (const auto& [k, v] : r.timing_s) stages[k] += v;
+  }
+  for (const auto& a : log.attempts) attempts_wall += a.wall_s;
+  j["jobs"] = timing.jobs;
+  if (timing.run_wall_s >= 0) j["run_wall_s"] = timing.run_wall_s;
+  j["iterations"] = log.iterations.size();
+  j["attempts"] = log.attempts.size();
+  j["iterations_wall_s"] = wall;
+  j["attempts_wall_s"] = attempts_wall;
+  j["sim_s"] = sim;
+  j["real_time_factor"] = wall > 0 ? sim / wall : 0.0;
+  j["wall_s_per_attempt"] = log.attempts.empty() ? 0.0 : wall / log.attempts.size();
+  if (timing.run_wall_s > 0 && !log.attempts.empty()) {
+    j["run_wall_s_per_attempt"] = timing.run_wall_s / log.attempts.size();
+  }
+  ojson st = ojson::object();
+  for (const auto& [k, v] : stages) {
+    st[k] = {{"wall_s", v}, {"share", wall > 0 ? v / wall : 0.0}};
+  }
+  j["stages"] = st;
+  return j;
+}
+
+void WriteResults(const std::filesystem::path& dir, const RunInfo& info, const RunLog& log,
+                  const TimingInfo& timing) {
+  EnsureDirectory(dir);
+  const ojson sm = Summarize(info, log);
+  WriteFileAtomic(dir / "summary.json", sm.dump(2) + "\n");
+  WriteFileAtomic(dir / "attempts.csv", AttemptsCsv(log));
+  WriteFileAtomic(dir / "timing.json", TimingJson(log, timing).dump(2) + "\n");
+
+  EnsureDirectory(dir / "plots");
+  std::vector<Bar> bars;
+  for (const auto& name : info.part_names) {
+    const ojson& o = sm["per_part"][name]["overall"];
+    bars.push_back({name, 100.0 * o["rate"].get<double>(), 100.0 * o["wilson95"][0].get<double>(),
+                    100.0 * o["wilson95"][1].get<double>()});
+  }
+  WriteFileAtomic(dir / "plots/per_part_success.svg",
+                  BarChartSvg(bars, {"Success by part (Wilson 95%)", "success (%)", 100.0}));
+  std::vector<Bar> causes;
+  for (auto it = sm["failures"].begin(); it != sm["failures"].end(); ++it) {
+    causes.push_back({it.key(), static_cast<double>(it.value().get<int>())});
+  }
+  WriteFileAtomic(dir / "plots/failures.svg", BarChartSvg(causes, {"Failure causes", "attempts"}));
+  std::vector<double> pos_mm;
+  for (const auto& a : log.attempts) {
+    if (a.position_error_m >= 0 && a.cause != FailureCause::kPlanner &&
+        a.cause != FailureCause::kGraspLost && a.cause != FailureCause::kBroken) {
+      pos_mm.push_back(a.position_error_m * 1e3);
+    }
+  }
+  WriteFileAtomic(dir / "plots/position_error.svg",
+                  HistogramSvg(pos_mm, 0.0, 10.0, 20, {"Position error in the pocket", "attempts"},
+                               "centroid distance from the pocket's (mm)"));
+  WriteFileAtomic(dir / "report.md", ReportMarkdown(info, log, sm));
+}
+
+}  // namespace kittwin::bench

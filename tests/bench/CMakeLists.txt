@@ -1,0 +1,15 @@
+# TEST ONLY: a stand-in kittwin with synthetic iterations, so that the worker, shard, resume and
+# GNU parallel paths of the benchmark machinery can be tested in seconds.
+add_executable(bench_fake_kittwin fake_kittwin.cc)
+set_target_properties(bench_fake_kittwin PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+target_link_libraries(bench_fake_kittwin PRIVATE kittwin_bench)
+
+kittwin_add_test(attempt_record_test SOURCES attempt_record_test.cc DEPS kittwin_bench)
+kittwin_add_test(results_log_test SOURCES results_log_test.cc DEPS kittwin_bench)
+kittwin_add_test(summary_test SOURCES summary_test.cc DEPS kittwin_bench)
+kittwin_add_test(svg_plot_test SOURCES svg_plot_test.cc DEPS kittwin_bench)
+kittwin_add_test(progress_test SOURCES progress_test.cc DEPS kittwin_bench)
+kittwin_add_test(results_files_test SOURCES results_files_test.cc DEPS kittwin_bench)
+kittwin_add_test(bench_cli_test SOURCES bench_cli_test.cc DEPS kittwin_bench)
+kittwin_add_test(runner_test SOURCES runner_test.cc DEPS kittwin_bench)
+add_dependencies(runner_test bench_fake_kittwin)

@@ -1,0 +1,74 @@
+#include "bench/attempt_record.h"
+
+#include <gtest/gtest.h>
+
+#include "common/error.h"
+
+namespace kittwin::bench {
+namespace {
+
+TEST(AttemptRecord, JsonRoundTripKeepsEveryField) {
+  AttemptRecord a;
+  a.iteration = 3;
+  a.order = 2;
+  a.part = 5;
+  a.part_name = "no6";
+  a.hole = 4;
+  a.match_correct = false;
+  a.planner = "no_path";
+  a.replans = 1;
+  a.grasps = 2;
+  a.slip_measured_m = {0.001, -0.002};
+  a.slip_true_m = {0.0012, -0.0019};
+  a.position_error_m = 0.0021;
+  a.angle_error_rad = -0.1;
+  a.fully_inside = false;
+  a.cause = FailureCause::kMismatch;
+  a.note = "chose hole 4";
+  a.sim_s = 31.5;
+  a.wall_s = 1.25;
+  const AttemptRecord b = AttemptFromJson(ToJson(a), "test");
+  EXPECT_EQ(ToJson(a), ToJson(b));
+  EXPECT_EQ(b.cause, FailureCause::kMismatch);
+  EXPECT_FALSE(b.success());
+}
+
+TEST(AttemptRecord, IterationRoundTrip) {
+  IterationRecord r;
+  r.iteration = 7;
+  r.broken = true;
+  r.error = "boom";
+  r.attempts = 7;
+  r.sim_s = 200;
+  r.wall_s = 9;
+  r.timing_s = {{"physics", 4.5}};
+  r.pictures = {"pictures/a.png"};
+  EXPECT_EQ(ToJson(IterationFromJson(ToJson(r), "test")), ToJson(r));
+}
+
+TEST(AttemptRecord, CauseNamesParseBack) {
+  for (FailureCause c : AllFailureCauses()) EXPECT_EQ(*ParseFailureCause(ToString(c)), c);
+  EXPECT_EQ(*ParseFailureCause("none"), FailureCause::kNone);
+  EXPECT_FALSE(ParseFailureCause("nonsense").has_value());
+  EXPECT_EQ(AllFailureCauses().size(), 7u);
+}
+
+TEST(AttemptRecord, MissingOrWrongFieldsNameTheKey) {
+  nlohmann::json j = ToJson(AttemptRecord{});
+  j.erase("hole");
+  try {
+    AttemptFromJson(j, "file.jsonl: line 3");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("line 3: missing key 'hole'"), std::string::npos);
+  }
+  j = ToJson(AttemptRecord{});
+  j["cause"] = "exploded";
+  EXPECT_THROW(AttemptFromJson(j, "x"), InputError);
+  j = ToJson(AttemptRecord{});
+  j["sim_s"] = "soon";
+  EXPECT_THROW(AttemptFromJson(j, "x"), InputError);
+}
+
+}  // namespace
+}  // namespace kittwin::bench

@@ -1,0 +1,52 @@
+// TEST ONLY: a stand-in for the kittwin program with the same `bench` and `merge` command lines,
+// whose iterations are SyntheticRunner's. Lets the tests run the real worker, shard, resume and
+// GNU parallel paths in seconds. Its output is never a result.
+#include <cstdio>
+#include <fstream>
+
+#include "bench/bench_cli.h"
+#include "common/error.h"
+#include "synthetic_runner.h"
+
+int main(int argc, char** argv) {
+  using namespace kittwin;
+  CLI::App app{"fake kittwin (synthetic benchmark iterations, tests only)"};
+  app.require_subcommand(1);
+  bench::BenchCli cli;
+  CLI::App* b = app.add_subcommand("bench", "synthetic benchmark");
+  bench::AddBenchOptions(*b, cli, {"paper", "improved"});
+  CLI::App* m = app.add_subcommand("merge", "merge shards");
+  std::vector<std::string> dirs;
+  std::string out;
+  m->add_option("dirs", dirs)->required();
+  m->add_option("--out", out)->required();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  }
+  try {
+    if (m->parsed()) {
+      std::vector<std::filesystem::path> p(dirs.begin(), dirs.end());
+      bench::MergeRuns(p, out);
+      return 0;
+    }
+    bench::RunInfo info;
+    info.scene = cli.scene;
+    info.scene_name = "synthetic";
+    info.seed = cli.seed.value_or(7);
+    info.strategy = cli.strategy;
+    info.iterations = cli.iterations.value_or(50);
+    info.part_names = bench::testing::SyntheticParts();
+    bench::BenchOptions o = bench::MakeBenchOptions(cli, info);
+    bench::testing::SyntheticRunner runner(info.seed);
+    return bench::RunBench(o, &runner);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "kittwin: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "kittwin: failed: %s\n", e.what());
+    return 1;
+  }
+}

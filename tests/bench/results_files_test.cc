@@ -1,0 +1,92 @@
+#include "bench/results_files.h"
+
+#include <gtest/gtest.h>
+
+#include "common/file_io.h"
+
+namespace kittwin::bench {
+namespace {
+
+namespace fs = std::filesystem;
+
+RunInfo Info() {
+  RunInfo info;
+  info.scene = "scenes/x.yaml";
+  info.scene_name = "x";
+  info.seed = 5;
+  info.strategy = "paper";
+  info.iterations = 1;
+  info.part_names = {"n1", "n2", "n3", "n4", "n5", "n6", "n7"};
+  return info;
+}
+
+RunLog Log() {
+  RunLog log;
+  IterationRecord r;
+  r.iteration = 0;
+  r.sim_s = 100;
+  r.wall_s = 4;
+  r.timing_s = {{"physics", 2.0}, {"render", 1.0}};
+  r.pictures = {"pictures/iteration_0/overview.png"};
+  log.iterations = {r};
+  for (int p = 0; p < 7; ++p) {
+    AttemptRecord a;
+    a.part = p;
+    a.order = p;
+    a.part_name = "n" + std::to_string(p + 1);
+    a.match_correct = p != 1;
+    a.cause = p == 1 ? FailureCause::kMismatch : p == 6 ? FailureCause::kPosition : FailureCause::kNone;
+    a.position_error_m = 0.001 * p;
+    a.note = p == 3 ? "a, \"quoted\" note" : "";
+    a.wall_s = 0.5;
+    log.attempts.push_back(a);
+  }
+  return log;
+}
+
+TEST(ResultsFiles, ReportHasThePapersTablesBesideTheTwins) {
+  const RunLog log = Log();
+  const auto sm = Summarize(Info(), log);
+  const std::string md = ReportMarkdown(Info(), log, sm);
+  EXPECT_NE(md.find("## Table 1: matching"), std::string::npos);
+  EXPECT_NE(md.find("| correct matches | 6 | 334 |"), std::string::npos);
+  EXPECT_NE(md.find("| n2 | 1 | 9 |"), std::string::npos);  // paper: 9 mismatches on No.2
+  EXPECT_NE(md.find("| match, grasp, place | 5 / 7 | 71.43 |"), std::string::npos);
+  EXPECT_NE(md.find("212 / 278 | 76.26"), std::string::npos);
+  EXPECT_NE(md.find("212 / 262 | 80.92"), std::string::npos);
+  EXPECT_NE(md.find("| n7 | 1 | 13 | 0 | 5 |"), std::string::npos);  // Table 3, No.7
+  EXPECT_NE(md.find("| total | 1 | 41 | 0 | 9 |"), std::string::npos);
+  EXPECT_NE(md.find("](pictures/iteration_0/overview.png)"), std::string::npos);
+  EXPECT_NE(md.find("plots/per_part_success.svg"), std::string::npos);
+}
+
+TEST(ResultsFiles, CsvHasAHeaderAndQuotesFields) {
+  const std::string csv = AttemptsCsv(Log());
+  int lines = 0;
+  for (char c : csv) lines += c == '\n';
+  EXPECT_EQ(lines, 8);
+  EXPECT_EQ(csv.rfind("iteration,order,part,part_name,hole,", 0), 0u);
+  EXPECT_NE(csv.find("\"a, \"\"quoted\"\" note\""), std::string::npos);
+}
+
+TEST(ResultsFiles, WallClockOnlyInTimingJson) {
+  const fs::path d = fs::temp_directory_path() / ("kittwin_results_files_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  WriteResults(d, Info(), Log(), {12.0, 2});
+  for (const char* f : {"summary.json", "attempts.csv", "report.md", "timing.json",
+                        "plots/per_part_success.svg", "plots/failures.svg",
+                        "plots/position_error.svg"}) {
+    EXPECT_TRUE(fs::exists(d / f)) << f;
+  }
+  EXPECT_EQ(ReadTextFile(d / "summary.json").find("wall"), std::string::npos);
+  const auto t = nlohmann::json::parse(ReadTextFile(d / "timing.json"));
+  EXPECT_DOUBLE_EQ(t["run_wall_s"].get<double>(), 12.0);
+  EXPECT_DOUBLE_EQ(t["iterations_wall_s"].get<double>(), 4.0);
+  EXPECT_DOUBLE_EQ(t["real_time_factor"].get<double>(), 25.0);
+  EXPECT_DOUBLE_EQ(t["stages"]["physics"]["share"].get<double>(), 0.5);
+  EXPECT_EQ(t["jobs"], 2);
+  fs::remove_all(d);
+}
+
+}  // namespace
+}  // namespace kittwin::bench
