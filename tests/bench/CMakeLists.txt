@@ -13,3 +13,6 @@ kittwin_add_test(results_files_test SOURCES results_files_test.cc DEPS kittwin_b
 kittwin_add_test(bench_cli_test SOURCES bench_cli_test.cc DEPS kittwin_bench)
 kittwin_add_test(runner_test SOURCES runner_test.cc DEPS kittwin_bench)
 add_dependencies(runner_test bench_fake_kittwin)
+kittwin_add_test(bench_parallel_test SOURCES bench_parallel_test.cc DEPS kittwin_common
+                 LABELS integration)
+add_dependencies(bench_parallel_test bench_fake_kittwin)

@@ -1,0 +1,40 @@
+// tools/bench-parallel.sh: three shards under GNU parallel, merged, equal one run (synthetic
+// iterations through tests/bench/fake_kittwin.cc, so it takes seconds).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "common/file_io.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+int Shell(const std::string& cmd) {
+  const int rc = std::system((cmd + " >/dev/null 2>&1").c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+TEST(BenchParallel, ThreeShardsUnderGnuParallelEqualOneRun) {
+  ASSERT_EQ(Shell("command -v parallel"), 0) << "GNU parallel is not installed (tools/install-deps)";
+  const fs::path fake = fs::path(KITTWIN_BINARY_DIR) / "tests" / "bench_fake_kittwin";
+  const fs::path root = fs::temp_directory_path() / ("kittwin_bench_parallel_" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  const std::string args = "--scene s.yaml --iterations 10 --seed 99 --strategy improved";
+  ASSERT_EQ(Shell(fake.string() + " bench " + args + " --progress quiet --out " + (root / "one").string()), 0);
+  ASSERT_EQ(Shell("KITTWIN=" + fake.string() + " PARALLEL_JOBS=3 " + KITTWIN_SOURCE_DIR +
+                "/tools/bench-parallel.sh 3 " + (root / "par").string() + " " + args),
+            0);
+  for (int k = 0; k < 3; ++k) EXPECT_TRUE(fs::exists(root / "par" / ("shard-" + std::to_string(k)) / "attempts.jsonl"));
+  EXPECT_EQ(kittwin::ReadTextFile(root / "one" / "summary.json"),
+            kittwin::ReadTextFile(root / "par" / "summary.json"));
+  EXPECT_EQ(kittwin::ReadTextFile(root / "one" / "report.md"),
+            kittwin::ReadTextFile(root / "par" / "report.md"));
+  // Bad use of the script: exit 2.
+  EXPECT_EQ(Shell(std::string(KITTWIN_SOURCE_DIR) + "/tools/bench-parallel.sh x " + (root / "bad").string()), 2);
+  fs::remove_all(root);
+}
+
+}  // namespace

@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# A Slurm array job for a large benchmark: one array task per shard, then a dependent merge.
+#
+#   tools/bench-slurm.sh submit SHARDS OUT [kittwin bench options, without --shard/--out/--jobs]
+#       submits `sbatch --array=0-(SHARDS-1)` of this script, then the merge after all succeed.
+#   (Slurm runs this script itself as `bench-slurm.sh task SHARDS OUT ...` and `... merge SHARDS OUT`.)
+#
+# Environment: KITTWIN (the program, default build/kittwin next to this script); extra sbatch
+# options in SBATCH_ARGS (e.g. "--partition=cpu --time=01:00:00").
+#SBATCH --job-name=kittwin-bench
+#SBATCH --cpus-per-task=1
+#SBATCH --output=kittwin-bench-%A_%a.log
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+# Under sbatch the script is a copy in the spool directory: KITTWIN must then be absolute.
+kittwin=${KITTWIN:-$here/../build/kittwin}
+mode=${1:-}
+if [ $# -lt 3 ]; then
+  sed -n '2,10p' "$0" >&2
+  exit 2
+fi
+shards=$2
+out=$3
+shift 3
+case "$shards" in '' | *[!0-9]* | 0) echo "bench-slurm: SHARDS must be a positive integer" >&2; exit 2 ;; esac
+case "$mode" in
+  submit)
+    mkdir -p "$out"
+    kittwin_abs=$(readlink -f "$kittwin")
+    # shellcheck disable=SC2086
+    array=$(sbatch --parsable ${SBATCH_ARGS:-} --array=0-$((shards - 1)) \
+      --export=ALL,KITTWIN="$kittwin_abs" "$0" task "$shards" "$out" "$@")
+    # shellcheck disable=SC2086
+    sbatch ${SBATCH_ARGS:-} --dependency=afterok:"$array" --export=ALL,KITTWIN="$kittwin_abs" \
+      "$0" merge "$shards" "$out"
+    echo "bench-slurm: submitted array $array ($shards shards) and its merge into $out" ;;
+  task)
+    k=${SLURM_ARRAY_TASK_ID:?task mode runs inside a Slurm array job}
+    # --resume: a requeued task continues where it was cut.
+    exec "$kittwin" bench "$@" --progress lines --resume --shard "$k/$shards" --out "$out/shard-$k" ;;
+  merge)
+    dirs=()
+    for k in $(seq 0 $((shards - 1))); do dirs+=("$out/shard-$k"); done
+    exec "$kittwin" merge "${dirs[@]}" --out "$out" ;;
+  *)
+    echo "bench-slurm: first argument must be submit, task or merge" >&2
+    exit 2 ;;
+esac
