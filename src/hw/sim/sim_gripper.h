@@ -1,0 +1,72 @@
+// The simulated Robotiq 3-finger gripper behind hw::Gripper, in the gripper's own terms:
+// modes, position / speed / force 0-255, and gIMC / gSTA / gDTx / gPOx status. Each finger has
+// an actuator position that advances at the commanded speed; its phalanges follow the data
+// sheet's no-contact table until a phalanx is stopped by contact, which then squeezes with the
+// commanded force while the remaining travel goes to the next phalanx (underactuation). Grasps
+// hold by contact and friction only. Throws InputError if the world has no 3-finger gripper.
+#pragma once
+
+#include <array>
+
+#include "hw/gripper.h"
+#include "hw/sim/sim_clock.h"
+#include "physics/world.h"
+
+namespace kittwin::hw::sim {
+
+struct SimGripperOptions {
+  double kp = 0.3;                 // finger position servo, fraction of error per step
+  double lever_m = 0.05;           // phalanx force = torque / lever
+  double min_force_n = 15.0;       // force 0 (data sheet 15-60 N)
+  double max_force_n = 60.0;       // force 255
+  double min_speed_m_s = 0.022;    // speed 0 (data sheet 22-110 mm/s)
+  double max_speed_m_s = 0.110;    // speed 255
+  double finger_stroke_m = 0.0775; // fingertip travel of a finger from 0 to 255 (155 mm / 2)
+  double block_lag_rad = 0.08;     // a phalanx lagging its target this much is blocked
+  double contact_lag_rad = 0.01;   // ... or this much while touching something
+  double activation_s = 1.0;
+};
+
+class SimGripper : public Gripper {
+ public:
+  SimGripper(physics::World& world, SimClock& clock, const SimGripperOptions& options = {});
+
+  /// Puts the fingers at position `p` (open = 0) at rest, activated (initial state).
+  void ResetTo(uint8_t p = 0);
+  /// The actuator position (counts, fractional) of finger f = 0..2 (A, B, C).
+  double FingerPosition(int f) const { return fingers_[f].g; }
+  /// True if phalanx k (0 proximal, 1 middle, 2 distal) of finger f is stopped by contact.
+  bool PhalanxStopped(int f, int k) const { return fingers_[f].locked[k]; }
+
+ protected:
+  bool DoActivate(double timeout_s) override;
+  void DoSetMode(GripperMode mode) override;
+  void DoCommand(uint8_t position, uint8_t speed, uint8_t force) override;
+  GripperStatus DoGetStatus() override;
+  GripperStatus DoWaitForMotion(double timeout_s) override;
+
+ private:
+  struct Finger {
+    std::array<int, 3> joint{};  // world joint indices, proximal..distal
+    std::array<int, 3> link{};   // world link indices of the phalanges
+    double g = 0.0;              // actuator position, counts
+    std::array<bool, 3> locked{};
+    std::array<double, 3> lock_angle{};
+    std::array<double, 3> lock_g{};  // actuator position at which each phalanx stopped
+    uint8_t dt = 3;              // gDT: 0 moving, 2 contact closing, 1 contact opening, 3 at target
+  };
+  void Servo(double t);
+  std::array<double, 3> Targets(const Finger& f) const;
+  physics::World& world_;
+  SimClock& clock_;
+  SimGripperOptions options_;
+  std::array<Finger, 3> fingers_;
+  std::array<int, 2> scissor_{-1, -1};
+  GripperMode mode_ = GripperMode::kBasic;
+  bool active_ = false;
+  bool go_ = false;
+  double activated_at_ = -1.0;
+  uint8_t position_ = 0, speed_ = 255, force_ = 128;
+};
+
+}  // namespace kittwin::hw::sim

@@ -1,0 +1,126 @@
+// The Bullet world of the cell (double precision): table, kitting box (static compound of convex
+// prisms), parts (dynamic compounds of their convex prisms) and the UR10 + 3-finger gripper as one
+// btMultiBody, built from a scene + layout (+ robot models). Metres, seconds, frame W (z up).
+// Truth queries are for the simulator and the benchmark's scoring only. Throws InputError on bad
+// physics parameters or part indices; deterministic: same inputs, same trajectory bit for bit.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/params.h"
+#include "common/pose.h"
+#include "geometry/mesh.h"
+#include "robot/robot_model.h"
+#include "scene/layout.h"
+#include "scene/scene.h"
+
+namespace kittwin::physics {
+
+/// A mesh (owned by the World, valid while it lives) placed in W, for the renderer.
+struct VisualBody {
+  const geometry::TriangleMesh* mesh = nullptr;
+  Pose X_WM = Pose::Identity();
+  Eigen::Vector3f rgb = Eigen::Vector3f::Ones();
+};
+
+/// Settings of the world; the scene's `physics:` section sets them (keys as the field names).
+struct WorldOptions {
+  double step_s = 1.0 / 240.0;   // physics.step_s
+  int solver_iterations = 50;    // physics.solver_iterations
+  double margin_m = 0.0005;      // physics.margin_m: collision margin, hulls shrunk by it
+  double contact_erp = 0.2;      // physics.contact_erp
+  double friction_erp = 0.2;     // physics.friction_erp
+  double cfm = 0.0;              // physics.cfm
+  double finger_friction = 1.0;  // physics.finger_friction (combined as the product)
+  double table_friction = 0.6;   // physics.table_friction
+  double box_friction = 0.6;     // physics.box_friction
+  double robot_friction = 0.5;   // physics.robot_friction (arm links)
+  bool friction_anchors = true;  // physics.friction_anchors
+  bool allow_sleep = true;       // physics.allow_sleep: resting parts deactivate
+  /// Parts to create (indices into scene.parts); empty = all. For tests of one part alone.
+  std::vector<int> only_parts;
+
+  /// Reads the keys above from `params` (InputError on a bad value) and rejects unknown keys.
+  static WorldOptions FromParams(const ParamSet& params);
+};
+
+class World {
+ public:
+  /// Builds the world with options from scene.physics. `arm` and `gripper` may be null (no
+  /// robot); the gripper needs the arm and is mounted on its flange link ("flange", "tool0" or
+  /// the last link). The scene and models are copied where needed: they need not outlive this.
+  World(const scene::Scene& scene, const scene::Layout& layout,
+        const robot::RobotModel* arm = nullptr, const robot::RobotModel* gripper = nullptr);
+  World(const scene::Scene& scene, const scene::Layout& layout, const robot::RobotModel* arm,
+        const robot::RobotModel* gripper, const WorldOptions& options);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  /// Advances by one fixed step of options().step_s.
+  void Step();
+  /// Advances by whole steps until at least `duration_s` more has passed.
+  void StepFor(double duration_s);
+  double time_s() const;
+  int64_t step_count() const;
+  const WorldOptions& options() const;
+
+  // ---- Truth: simulator and scoring only ----------------------------------------------------
+  int num_parts() const;              // scene.parts.size()
+  bool has_part(int part) const;      // false when left out by options.only_parts
+  Pose TruePartPose(int part) const;  // X_WP; InputError for an absent part
+  Eigen::Vector3d TruePartVelocity(int part) const;         // of the origin of P, m/s
+  Eigen::Vector3d TruePartAngularVelocity(int part) const;  // rad/s
+  Pose TrueBoxPose() const;           // X_WB
+  Pose TruePocketPose(int pocket) const;  // X_WH
+  /// The paper's criterion: every corner of the part's footprint lies inside the pocket's
+  /// outline (xy in H) and below the box's top face (z in H < 0).
+  bool PartFullyInPocket(int part, int pocket) const;
+  /// The pocket that `part` sits fully inside, or -1.
+  int PocketOfPart(int part) const;
+  /// Deepest penetration (m, >= 0) over current contacts that involve `part` (-1: any contact).
+  double MaxPenetration(int part = -1) const;
+
+  /// Meshes of table, box, parts and robot links at their current poses.
+  std::vector<VisualBody> VisualBodies() const;
+
+  // ---- The robot: hw/sim only -----------------------------------------------------------------
+  bool has_robot() const;
+  /// Movable joints (revolute/continuous/prismatic) of the arm, then of the gripper, in model
+  /// order. Index j below is into this list.
+  int num_joints() const;
+  const robot::Joint& joint(int j) const;
+  int FindJoint(const std::string& name) const;  // -1 when absent
+  /// The arm's movable joints in order (the 6 of the UR10).
+  const std::vector<int>& arm_joints() const;
+  const std::vector<int>& gripper_joints() const;
+  double JointPosition(int j) const;  // rad
+  double JointVelocity(int j) const;  // rad/s
+  /// Drives joint j with the solver's implicit servo: it seeks the velocity
+  /// kd * (qd_target - qd) + kp * (q_target - q) / step, with |torque| <= max_effort_nm.
+  void SetJointMotor(int j, double q_target, double qd_target, double kp, double kd,
+                     double max_effort_nm);
+  /// Sets a joint's position with zero velocity (initial state, tests). Never use it on a
+  /// joint that holds a part: grasps hold by contact only.
+  void ResetJointPosition(int j, double q);
+
+  /// Links of the robot (arm links, then gripper links); -1 when absent.
+  int FindLink(const std::string& name) const;
+  const std::string& link_name(int link) const;
+  int num_links() const;
+  Pose LinkPose(int link) const;  // link frame in W
+  /// True if link `link` touches part `part` (any part when -1) or, with part = -2, anything
+  /// that is not the robot. "Touches" = a contact point within `distance_m`.
+  bool LinkTouches(int link, int part = -1, double distance_m = 0.0005) const;
+  /// Sum of normal contact forces (N) on `link` from bodies that are not the robot, last step.
+  double LinkContactForce(int link) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace kittwin::physics
