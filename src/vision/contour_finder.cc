@@ -1,0 +1,161 @@
+#include "vision/contour_finder.h"
+
+#include <algorithm>
+#include <opencv2/imgproc.hpp>
+
+#include "vision/camera_geometry.h"
+
+namespace kittwin::vision {
+namespace {
+
+double Median(std::vector<double>& v) {
+  if (v.empty()) return 0;
+  const size_t mid = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + mid, v.end());
+  return v[mid];
+}
+
+}  // namespace
+
+ContourFinder::Params ContourFinder::Params::Read(const ParamSet& s) {
+  Params p;
+  p.band_px = s.Int("band_px", p.band_px, 1, 20);
+  p.gap_px = s.Int("gap_px", p.gap_px, 0, 20);
+  p.refine_reach_px = s.Int("refine_reach_px", p.refine_reach_px, 1, 50);
+  p.refine_margin_m = s.Double("refine_margin_m", p.refine_margin_m, 0.0005, 0.1);
+  p.min_step_m = s.Double("min_step_m", p.min_step_m, 0.001, 1.0);
+  p.min_region_px = s.Int("min_region_px", p.min_region_px, 1, 1000000);
+  return p;
+}
+
+std::vector<std::vector<cv::Point>> ContourFinder::OpenEdges(const cv::Mat1b& edges,
+                                                             int min_length_px) {
+  std::vector<std::vector<cv::Point>> contours, open;
+  std::vector<cv::Vec4i> hierarchy;
+  cv::findContours(edges.clone(), contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE);
+  for (size_t i = 0; i < contours.size(); ++i) {
+    if (hierarchy[i][3] < 0 && hierarchy[i][2] < 0 &&
+        static_cast<int>(contours[i].size()) >= min_length_px) {
+      open.push_back(contours[i]);
+    }
+  }
+  return open;
+}
+
+std::vector<Candidate> ContourFinder::Find(const cv::Mat1b& edges, const cv::Mat1w& depth,
+                                           const cv::Mat1b& keep, const CameraIntrinsics& K,
+                                           const Pose& X_WC, ViewKind view) const {
+  std::vector<std::vector<cv::Point>> contours;
+  std::vector<cv::Vec4i> hierarchy;
+  // RETR_CCOMP: level 1 = outer borders of edge components, level 2 = the holes in them, i.e.
+  // the regions the edges enclose (a part's top face, a pocket, the box plate).
+  cv::findContours(edges.clone(), contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE);
+  const HeightModel hm(K, X_WC);
+  const cv::Rect image(0, 0, edges.cols, edges.rows);
+  const cv::Mat k3 = cv::getStructuringElement(cv::MORPH_RECT, {3, 3});
+  std::vector<Candidate> out;
+  for (size_t i = 0; i < contours.size(); ++i) {
+    if (hierarchy[i][3] < 0) continue;  // outer border of an edge component
+    const auto& c = contours[i];
+    if (std::abs(cv::contourArea(c)) < p_.min_region_px) continue;
+    Candidate cand;
+    cand.region = c;
+    const cv::Rect box = cv::boundingRect(c);
+    if (box.x <= 1 || box.y <= 1 || box.br().x >= edges.cols - 1 || box.br().y >= edges.rows - 1) {
+      cand.touches_border = true;  // cut by the image border: not measured (rule "border")
+      out.push_back(std::move(cand));
+      continue;
+    }
+    const int pad = std::max(p_.gap_px + p_.band_px, p_.refine_reach_px) + 2;
+    cv::Rect roi = box;
+    roi = cv::Rect(roi.x - pad, roi.y - pad, roi.width + 2 * pad, roi.height + 2 * pad) & image;
+    cv::Mat1b inside = cv::Mat1b::zeros(roi.size());
+    cv::drawContours(inside, contours, static_cast<int>(i), cv::Scalar(255), cv::FILLED,
+                     cv::LINE_8, cv::noArray(), 0, -roi.tl());
+    cv::Mat1b eroded, grown_gap, grown_out, grown_reach;
+    cv::erode(inside, eroded, k3, {-1, -1}, p_.band_px, cv::BORDER_CONSTANT, 0);
+    cv::dilate(inside, grown_gap, k3, {-1, -1}, p_.gap_px);
+    cv::dilate(grown_gap, grown_out, k3, {-1, -1}, p_.band_px);
+    const cv::Mat1b band_in = inside & ~eroded;
+    const cv::Mat1b band_out = grown_out & ~grown_gap;
+    std::vector<double> hin, hout;
+    int total_in = 0, total_out = 0, kept_in = 0, kept_out = 0;
+    cv::Mat1f height(roi.size(), 0.f);
+    cv::Mat1b valid(roi.size(), uint8_t{0});
+    for (int y = 0; y < roi.height; ++y) {
+      const uint16_t* d = depth.ptr<uint16_t>(roi.y + y);
+      const uint8_t* kp = keep.ptr<uint8_t>(roi.y + y);
+      const uint8_t* bi = band_in.ptr<uint8_t>(y);
+      const uint8_t* bo = band_out.ptr<uint8_t>(y);
+      float* h = height.ptr<float>(y);
+      uint8_t* va = valid.ptr<uint8_t>(y);
+      for (int x = 0; x < roi.width; ++x) {
+        const int u = roi.x + x, v = roi.y + y;
+        const uint16_t z = d[u];
+        if (z != 0) {
+          h[x] = static_cast<float>(hm.Height(u, v, z * 0.001));
+          va[x] = 255;
+        }
+        const bool k = kp[u] != 0;
+        if (bi[x]) {
+          ++total_in;
+          if (k) ++kept_in;
+          if (k && z) hin.push_back(h[x]);
+        } else if (bo[x]) {
+          ++total_out;
+          if (k) ++kept_out;
+          if (k && z) hout.push_back(h[x]);
+        }
+      }
+    }
+    cand.n_in = static_cast<int>(hin.size());
+    cand.n_out = static_cast<int>(hout.size());
+    cand.kept_in = total_in ? static_cast<double>(kept_in) / total_in : 0;
+    cand.kept_out = total_out ? static_cast<double>(kept_out) / total_out : 0;
+    cand.h_in = Median(hin);
+    cand.h_out = Median(hout);
+    const double step = cand.step();
+    const bool right_kind = view == ViewKind::kObjects ? step >= p_.min_step_m
+                                                       : step <= -p_.min_step_m;
+    if (right_kind && cand.n_in > 0 && cand.n_out > 0) {
+      // Refine: threshold near the top of the part (objects) or of the plate (holes).
+      const double margin = std::min(p_.refine_margin_m, 0.5 * std::abs(step));
+      cv::dilate(inside, grown_reach, k3, {-1, -1}, p_.refine_reach_px);
+      cv::Mat1b feature(roi.size(), uint8_t{0});
+      for (int y = 0; y < roi.height; ++y) {
+        const float* h = height.ptr<float>(y);
+        const uint8_t* va = valid.ptr<uint8_t>(y);
+        const uint8_t* gr = grown_reach.ptr<uint8_t>(y);
+        uint8_t* f = feature.ptr<uint8_t>(y);
+        for (int x = 0; x < roi.width; ++x) {
+          if (!gr[x]) continue;
+          if (view == ViewKind::kObjects) {
+            f[x] = (va[x] && h[x] > cand.h_in - margin) ? 255 : 0;
+          } else {
+            f[x] = (!va[x] || h[x] < cand.h_out - margin) ? 255 : 0;  // no data in a pocket
+          }
+        }
+      }
+      cv::morphologyEx(feature, feature, cv::MORPH_OPEN, k3);
+      std::vector<std::vector<cv::Point>> fc;
+      cv::findContours(feature, fc, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE, roi.tl());
+      double best = 0;
+      int best_i = -1;
+      for (size_t j = 0; j < fc.size(); ++j) {
+        const double a = std::abs(cv::contourArea(fc[j]));
+        if (a > best) {
+          best = a;
+          best_i = static_cast<int>(j);
+        }
+      }
+      if (best_i >= 0) {
+        cand.outline = std::move(fc[best_i]);
+        cand.refined = true;
+      }
+    }
+    out.push_back(std::move(cand));
+  }
+  return out;
+}
+
+}  // namespace kittwin::vision

@@ -1,0 +1,72 @@
+#include "vision/edge_detector.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include "common/error.h"
+
+namespace kittwin::vision {
+
+EdgeDetector::Params EdgeDetector::Params::Read(const ParamSet& s) {
+  Params p;
+  p.canny_low_mm = s.Double("canny_low_mm", p.canny_low_mm, 0.1, 1000);
+  p.canny_high_mm = s.Double("canny_high_mm", p.canny_high_mm, 0.1, 1000);
+  if (p.canny_high_mm < p.canny_low_mm) {
+    throw InputError(s.context() + ": key 'canny_high_mm' must be >= canny_low_mm");
+  }
+  p.median_px = s.Int("median_px", p.median_px, 1, 5);
+  if (p.median_px % 2 == 0) throw InputError(s.context() + ": key 'median_px' must be 1, 3 or 5");
+  p.fill_iterations = s.Int("fill_iterations", p.fill_iterations, 0, 20);
+  p.clean_kernel_px = s.Int("clean_kernel_px", p.clean_kernel_px, 1, 15);
+  if (p.clean_kernel_px % 2 == 0) {
+    throw InputError(s.context() + ": key 'clean_kernel_px' must be odd");
+  }
+  p.clean_iterations = s.Int("clean_iterations", p.clean_iterations, 0, 10);
+  p.keep_margin_px = s.Int("keep_margin_px", p.keep_margin_px, 0, 20);
+  return p;
+}
+
+EdgeDetector::Result EdgeDetector::Apply(
+    const cv::Mat& depth_mm, const cv::Mat1b& keep_raw,
+    const std::function<cv::Mat1b(const cv::Mat1w&)>& keep_of_filled) const {
+  KITTWIN_DEMAND(depth_mm.type() == CV_16UC1 && keep_raw.size() == depth_mm.size());
+  Result r;
+  // Fill no-data pixels with the largest (farthest) neighbouring depth.
+  cv::Mat1w d = depth_mm.clone();
+  const cv::Mat k3 = cv::getStructuringElement(cv::MORPH_RECT, {3, 3});
+  cv::Mat1w grown;
+  for (int i = 0; i < p_.fill_iterations; ++i) {
+    cv::dilate(d, grown, k3);
+    const cv::Mat hole = (d == 0);
+    if (cv::countNonZero(hole) == 0) break;
+    grown.copyTo(d, hole);
+  }
+  if (p_.median_px > 1) cv::medianBlur(d, d, p_.median_px);
+  r.depth_filled = d;
+  // Sobel in mm (16S: depths up to 32.7 m), Canny on the given derivatives. A step of h mm
+  // gives a 3x3 Sobel response of 4h, hence the factor.
+  cv::Mat d16;
+  d.convertTo(d16, CV_16S);
+  cv::Mat dx, dy;
+  cv::Sobel(d16, dx, CV_16S, 1, 0, 3);
+  cv::Sobel(d16, dy, CV_16S, 0, 1, 3);
+  cv::Canny(dx, dy, r.raw, 4.0 * p_.canny_low_mm, 4.0 * p_.canny_high_mm, true);
+  if (p_.clean_kernel_px > 1 && p_.clean_iterations > 0) {
+    const cv::Mat k = cv::getStructuringElement(cv::MORPH_RECT,
+                                                {p_.clean_kernel_px, p_.clean_kernel_px});
+    cv::dilate(r.raw, r.cleaned, k, {-1, -1}, p_.clean_iterations);
+    cv::erode(r.cleaned, r.cleaned, k, {-1, -1}, p_.clean_iterations);
+  } else {
+    r.cleaned = r.raw.clone();
+  }
+  const cv::Mat1b keep = keep_of_filled ? keep_of_filled(r.depth_filled) : keep_raw;
+  cv::Mat1b keep_grown = keep;
+  if (p_.keep_margin_px > 0) {
+    cv::dilate(keep, keep_grown,
+               cv::getStructuringElement(cv::MORPH_RECT,
+                                         {2 * p_.keep_margin_px + 1, 2 * p_.keep_margin_px + 1}));
+  }
+  r.kept = r.cleaned & keep_grown;
+  return r;
+}
+
+}  // namespace kittwin::vision

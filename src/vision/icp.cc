@@ -1,0 +1,251 @@
+#include "vision/icp.h"
+
+#include <Eigen/LU>
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <opencv2/imgproc.hpp>
+
+#include "common/error.h"
+#include "vision/pca.h"
+
+namespace kittwin::vision {
+namespace {
+
+double WrapPi(double a) {
+  a = std::fmod(a + M_PI, 2 * M_PI);
+  if (a < 0) a += 2 * M_PI;
+  return a - M_PI;
+}
+
+Eigen::Vector2d Mean(const std::vector<Eigen::Vector2d>& pts) {
+  Eigen::Vector2d m = Eigen::Vector2d::Zero();
+  for (const auto& p : pts) m += p;
+  return pts.empty() ? m : Eigen::Vector2d(m / static_cast<double>(pts.size()));
+}
+
+// Nearest target point by lookup: a distance transform with labels over a fine grid.
+class NearestGrid {
+ public:
+  NearestGrid(const std::vector<Eigen::Vector2d>& target, double cell) : target_(target), cell_(cell) {
+    Eigen::Vector2d lo = target[0], hi = target[0];
+    for (const auto& p : target) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    const double margin = 0.015;  // m around the target's box; farther points clamp to the edge
+    origin_ = lo - Eigen::Vector2d::Constant(margin);
+    cols_ = static_cast<int>((hi.x() - lo.x() + 2 * margin) / cell) + 1;
+    rows_ = static_cast<int>((hi.y() - lo.y() + 2 * margin) / cell) + 1;
+    cv::Mat1b src(rows_, cols_, uint8_t{255});
+    for (size_t i = 0; i < target.size(); ++i) {
+      const auto [x, y] = Cell(target[i]);
+      src(y, x) = 0;
+    }
+    cv::Mat dist;
+    cv::distanceTransform(src, dist, labels_, cv::DIST_L2, cv::DIST_MASK_5, cv::DIST_LABEL_PIXEL);
+    // Label -> target index: labels number the zero pixels in scan order.
+    label_to_index_.assign(static_cast<size_t>(cv::countNonZero(src == 0)) + 1, 0);
+    std::vector<int> pixel_index(static_cast<size_t>(rows_) * cols_, -1);
+    for (size_t i = 0; i < target.size(); ++i) {
+      const auto [x, y] = Cell(target[i]);
+      pixel_index[static_cast<size_t>(y) * cols_ + x] = static_cast<int>(i);
+    }
+    for (int y = 0; y < rows_; ++y) {
+      for (int x = 0; x < cols_; ++x) {
+        if (src(y, x) == 0) {
+          const int label = labels_.at<int>(y, x);
+          if (label >= 0 && label < static_cast<int>(label_to_index_.size())) {
+            label_to_index_[label] = pixel_index[static_cast<size_t>(y) * cols_ + x];
+          }
+        }
+      }
+    }
+  }
+  const Eigen::Vector2d& Nearest(const Eigen::Vector2d& p) const {
+    const auto [x, y] = Cell(p);
+    const int label = labels_.at<int>(y, x);
+    const int idx = (label >= 0 && label < static_cast<int>(label_to_index_.size()))
+                        ? label_to_index_[label]
+                        : 0;
+    return target_[std::max(0, idx)];
+  }
+
+ private:
+  std::pair<int, int> Cell(const Eigen::Vector2d& p) const {
+    const int x = std::clamp(static_cast<int>(std::lround((p.x() - origin_.x()) / cell_)), 0, cols_ - 1);
+    const int y = std::clamp(static_cast<int>(std::lround((p.y() - origin_.y()) / cell_)), 0, rows_ - 1);
+    return {x, y};
+  }
+  const std::vector<Eigen::Vector2d>& target_;
+  double cell_;
+  Eigen::Vector2d origin_;
+  int cols_ = 0, rows_ = 0;
+  cv::Mat labels_;
+  std::vector<int> label_to_index_;
+};
+
+Eigen::Matrix2d Rot(double a) {
+  Eigen::Matrix2d R;
+  R << std::cos(a), -std::sin(a), std::sin(a), std::cos(a);
+  return R;
+}
+
+double Rms(const std::vector<Eigen::Vector2d>& src, const NearestGrid& g, const Eigen::Matrix2d& R,
+           const Eigen::Vector2d& t) {
+  double s = 0;
+  for (const auto& p : src) s += (R * p + t - g.Nearest(R * p + t)).squaredNorm();
+  return std::sqrt(s / static_cast<double>(src.size()));
+}
+
+struct Run {
+  double angle = 0, rms = std::numeric_limits<double>::infinity();
+  Eigen::Vector2d t = Eigen::Vector2d::Zero();
+  int iterations = 0;
+};
+
+Run RunIcp(const std::vector<Eigen::Vector2d>& src, const NearestGrid& g, double angle0,
+           int max_iterations, double tol) {
+  Run r;
+  r.angle = angle0;
+  for (int it = 0; it < max_iterations; ++it) {
+    const Eigen::Matrix2d R = Rot(r.angle);
+    // Correspondences, then the 2D Kabsch step on the centred pairs.
+    Eigen::Vector2d ms = Eigen::Vector2d::Zero(), mt = Eigen::Vector2d::Zero();
+    std::vector<Eigen::Vector2d> moved(src.size()), near(src.size());
+    for (size_t i = 0; i < src.size(); ++i) {
+      moved[i] = R * src[i] + r.t;
+      near[i] = g.Nearest(moved[i]);
+      ms += moved[i];
+      mt += near[i];
+    }
+    ms /= static_cast<double>(src.size());
+    mt /= static_cast<double>(src.size());
+    Eigen::Matrix2d H = Eigen::Matrix2d::Zero();
+    for (size_t i = 0; i < src.size(); ++i) H += (moved[i] - ms) * (near[i] - mt).transpose();
+    Eigen::JacobiSVD<Eigen::Matrix2d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    Eigen::Matrix2d D = Eigen::Matrix2d::Identity();
+    if ((svd.matrixV() * svd.matrixU().transpose()).determinant() < 0) D(1, 1) = -1;
+    const Eigen::Matrix2d dR = svd.matrixV() * D * svd.matrixU().transpose();
+    const double da = std::atan2(dR(1, 0), dR(0, 0));
+    r.angle = WrapPi(r.angle + da);
+    r.t = dR * (r.t - ms) + mt;  // x' = dR (x - ms) + mt with x = R p + t
+    r.iterations = it + 1;
+    if (std::abs(da) < tol && (dR * ms - ms).norm() < 1e-9) break;
+  }
+  r.rms = Rms(src, g, Rot(r.angle), r.t);
+  return r;
+}
+
+}  // namespace
+
+const char* ToString(IcpMode mode) { return mode == IcpMode::kPaper ? "paper" : "robust"; }
+
+IcpMode ParseIcpMode(const std::string& text) {
+  if (text == "paper") return IcpMode::kPaper;
+  if (text == "robust") return IcpMode::kRobust;
+  throw InputError("ICP mode '" + text + "' is not one of: paper, robust");
+}
+
+Icp::Params Icp::Params::Read(const ParamSet& s) {
+  Params p;
+  p.max_iterations = s.Int("icp_max_iterations", p.max_iterations, 1, 10000);
+  p.tolerance_rad = s.Double("icp_tolerance_rad", p.tolerance_rad, 0.0, 1.0);
+  p.sample_step_m = s.Double("icp_sample_step_m", p.sample_step_m, 1e-5, 0.1);
+  p.sweep_steps = s.Int("icp_sweep_steps", p.sweep_steps, 4, 3600);
+  p.robust_starts = s.Int("icp_robust_starts", p.robust_starts, 1, 100);
+  p.symmetric_tol_m = s.Double("icp_symmetric_tol_m", p.symmetric_tol_m, 0.0, 0.1);
+  return p;
+}
+
+std::vector<Eigen::Vector2d> ResampleClosed(const std::vector<Eigen::Vector2d>& poly, double step) {
+  std::vector<Eigen::Vector2d> out;
+  const size_t n = poly.size();
+  if (n == 0) return out;
+  double carry = 0;  // distance along the outline to the next sample
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d a = poly[i], b = poly[(i + 1) % n];
+    const double len = (b - a).norm();
+    double s = carry;
+    while (s < len) {
+      out.push_back(a + (b - a) * (s / len));
+      s += step;
+    }
+    carry = s - len;
+  }
+  if (out.empty()) out.push_back(poly[0]);
+  return out;
+}
+
+IcpResult Icp::Align(const std::vector<Eigen::Vector2d>& object_W,
+                     const std::vector<Eigen::Vector2d>& hole_W, IcpMode mode) const {
+  IcpResult res;
+  if (object_W.size() < 3 || hole_W.size() < 3) {
+    res.rms_m = std::numeric_limits<double>::infinity();
+    return res;
+  }
+  auto src = ResampleClosed(object_W, p_.sample_step_m);
+  auto tgt = ResampleClosed(hole_W, p_.sample_step_m);
+  const Eigen::Vector2d cs = Mean(src), ct = Mean(tgt);
+  for (auto& p : src) p -= cs;
+  for (auto& p : tgt) p -= ct;
+  const NearestGrid grid(tgt, std::max(0.5 * p_.sample_step_m, 2e-4));
+
+  // The fit error over a sweep of angles (centroids aligned): its spread tells symmetry.
+  std::vector<double> sweep(p_.sweep_steps);
+  double lo = std::numeric_limits<double>::infinity(), hi = 0;
+  for (int k = 0; k < p_.sweep_steps; ++k) {
+    sweep[k] = Rms(src, grid, Rot(2 * M_PI * k / p_.sweep_steps), Eigen::Vector2d::Zero());
+    lo = std::min(lo, sweep[k]);
+    hi = std::max(hi, sweep[k]);
+  }
+  res.spread_m = hi - lo;
+  res.source = src;
+  res.target = tgt;
+  if (res.spread_m < p_.symmetric_tol_m) {
+    res.symmetric = true;
+    res.angle_rad = 0;
+    res.rms_m = Rms(src, grid, Eigen::Matrix2d::Identity(), Eigen::Vector2d::Zero());
+    return res;
+  }
+  std::vector<double> starts;
+  if (mode == IcpMode::kPaper) {
+    starts.push_back(0.0);
+  } else {
+    // Local minima of the sweep, best first.
+    std::vector<int> minima;
+    const int n = p_.sweep_steps;
+    for (int k = 0; k < n; ++k) {
+      if (sweep[k] <= sweep[(k + n - 1) % n] && sweep[k] <= sweep[(k + 1) % n]) minima.push_back(k);
+    }
+    std::sort(minima.begin(), minima.end(), [&](int a, int b) { return sweep[a] < sweep[b]; });
+    for (int i = 0; i < std::min<int>(p_.robust_starts, minima.size()); ++i) {
+      starts.push_back(WrapPi(2 * M_PI * minima[i] / n));
+    }
+    // PCA: the difference of principal axes, both ways.
+    const Pca pca;
+    const Axis ao = pca.Compute(object_W), ah = pca.Compute(hole_W);
+    if (ao.has_axis && ah.has_axis) {
+      starts.push_back(WrapPi(ah.angle_rad - ao.angle_rad));
+      starts.push_back(WrapPi(ah.angle_rad - ao.angle_rad + M_PI));
+    }
+    starts.push_back(0.0);
+  }
+  Run best;
+  const double tie_m = 0.05 * p_.symmetric_tol_m + 1e-5;
+  for (double a0 : starts) {
+    Run r = RunIcp(src, grid, a0, p_.max_iterations, p_.tolerance_rad);
+    ++res.starts;
+    const bool better = r.rms < best.rms - tie_m ||
+                        (r.rms < best.rms + tie_m && std::abs(r.angle) < std::abs(best.angle));
+    if (better) best = r;
+  }
+  res.angle_rad = best.angle;
+  res.translation = best.t;
+  res.rms_m = best.rms;
+  res.iterations = best.iterations;
+  return res;
+}
+
+}  // namespace kittwin::vision

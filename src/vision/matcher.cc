@@ -1,0 +1,103 @@
+#include "vision/matcher.h"
+
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "common/error.h"
+#include "vision/hungarian.h"
+
+namespace kittwin::vision {
+namespace {
+
+std::vector<cv::Point2f> Millimetres(const Detection& d) {
+  std::vector<cv::Point2f> out;
+  out.reserve(d.contour_W.size());
+  if (d.contour_W.empty()) return out;
+  const Eigen::Vector3d c = d.centroid_W;
+  for (const auto& p : d.contour_W) {
+    out.emplace_back(static_cast<float>((p.x() - c.x()) * 1000),
+                     static_cast<float>((p.y() - c.y()) * 1000));
+  }
+  return out;
+}
+
+}  // namespace
+
+const char* ToString(MatchMode mode) { return mode == MatchMode::kPaper ? "paper" : "global"; }
+
+MatchMode ParseMatchMode(const std::string& text) {
+  if (text == "paper") return MatchMode::kPaper;
+  if (text == "global") return MatchMode::kGlobal;
+  throw InputError("match mode '" + text + "' is not one of: paper, global");
+}
+
+Matcher::Params Matcher::Params::Read(const ParamSet& s) {
+  Params p;
+  p.hu_method = s.Int("hu_method", p.hu_method, 1, 3);
+  p.area_ratio_min = s.Double("area_ratio_min", p.area_ratio_min, 0.0, 100.0);
+  p.area_ratio_max = s.Double("area_ratio_max", p.area_ratio_max, 0.0, 100.0);
+  if (p.area_ratio_max < p.area_ratio_min) {
+    throw InputError(s.context() + ": key 'area_ratio_max' must be >= area_ratio_min");
+  }
+  p.area_weight = s.Double("area_weight", p.area_weight, 0.0, 1000.0);
+  p.expected_gap_m = s.Double("expected_gap_m", p.expected_gap_m, 0.0, 0.1);
+  return p;
+}
+
+MatchResult Matcher::Match(const std::vector<Detection>& objects,
+                           const std::vector<Detection>& holes, MatchMode mode) const {
+  MatchResult r;
+  const int n = static_cast<int>(objects.size()), m = static_cast<int>(holes.size());
+  std::vector<std::vector<cv::Point2f>> om(n), hm(m);
+  for (int i = 0; i < n; ++i) om[i] = Millimetres(objects[i]);
+  for (int j = 0; j < m; ++j) hm[j] = Millimetres(holes[j]);
+  Eigen::MatrixXd hu(n, m), cost(n, m);
+  std::vector<std::vector<bool>> ok(n, std::vector<bool>(m, false));
+  for (int i = 0; i < n; ++i) {
+    const Detection& o = objects[i];
+    // Expected hole area: the object's outline grown by the gap (Steiner's formula).
+    const double g = p_.expected_gap_m;
+    const double expected = o.area_m2 > 0
+                                ? (o.area_m2 + o.perimeter_m * g + M_PI * g * g) / o.area_m2
+                                : 1.0;
+    for (int j = 0; j < m; ++j) {
+      PairCost pc;
+      pc.object = o.id;
+      pc.hole = holes[j].id;
+      pc.hu_distance = (om[i].size() >= 3 && hm[j].size() >= 3)
+                           ? cv::matchShapes(om[i], hm[j], p_.hu_method, 0.0)
+                           : kForbidden;
+      if (!std::isfinite(pc.hu_distance)) pc.hu_distance = kForbidden;
+      pc.area_ratio = o.area_m2 > 0 ? holes[j].area_m2 / o.area_m2 : 0;
+      pc.area_ok = pc.area_ratio >= p_.area_ratio_min && pc.area_ratio <= p_.area_ratio_max;
+      pc.cost = pc.hu_distance +
+                p_.area_weight * std::abs(std::log(std::max(pc.area_ratio, 1e-9) / expected));
+      hu(i, j) = pc.hu_distance;
+      cost(i, j) = pc.area_ok ? pc.cost : kForbidden;
+      ok[i][j] = pc.area_ok;
+      r.pairs.push_back(pc);
+    }
+  }
+  if (mode == MatchMode::kPaper) {
+    std::vector<bool> taken(m, false);
+    for (int i = 0; i < n; ++i) {
+      int best = -1;
+      for (int j = 0; j < m; ++j) {
+        if (taken[j] || !ok[i][j]) continue;
+        if (best < 0 || hu(i, j) < hu(i, best)) best = j;
+      }
+      if (best >= 0) {
+        taken[best] = true;
+        r.matches.push_back({objects[i].id, holes[best].id, r.pairs[i * m + best].cost});
+      }
+    }
+  } else {
+    const std::vector<int> a = SolveAssignment(cost);
+    for (int i = 0; i < n; ++i) {
+      if (a[i] >= 0) r.matches.push_back({objects[i].id, holes[a[i]].id, cost(i, a[i])});
+    }
+  }
+  return r;
+}
+
+}  // namespace kittwin::vision

@@ -1,0 +1,44 @@
+// Stage 5: matching objects to holes by shape (paper 3.1): the Hu-moment distance of the two
+// outlines (cv::matchShapes on their W-plane contours, in mm) plus the area filter (a hole must
+// be somewhat larger than its part: area_ratio = hole/object in [area_ratio_min, area_ratio_max]).
+//   paper:  objects in order, each takes the free feasible hole of least Hu distance (greedy).
+//   global: the one-to-one assignment minimising the total cost (Hungarian), with
+//           cost = hu_distance + area_weight * |ln(area_ratio / expected_ratio)|, where the
+//           expected ratio is that of the object's outline grown by expected_gap_m.
+#pragma once
+
+#include <vector>
+
+#include "common/params.h"
+#include "vision/detection.h"
+
+namespace kittwin::vision {
+
+enum class MatchMode { kPaper, kGlobal };
+const char* ToString(MatchMode mode);
+/// "paper" / "global"; InputError otherwise.
+MatchMode ParseMatchMode(const std::string& text);
+
+class Matcher {
+ public:
+  struct Params {
+    int hu_method = 1;            // cv::ShapeMatchModes: 1 = I1, 2 = I2, 3 = I3
+    double area_ratio_min = 0.9;  // hole area / object area
+    double area_ratio_max = 1.8;
+    double area_weight = 2.0;     // weight of the area term (global mode's cost)
+    double expected_gap_m = 0.00225;  // clearance per side the box gives (cell description)
+    /// Declared keys: hu_method, area_ratio_min, area_ratio_max, area_weight, expected_gap_m.
+    static Params Read(const ParamSet& p);
+  };
+
+  Matcher() = default;
+  explicit Matcher(Params p) : p_(p) {}
+  MatchResult Match(const std::vector<Detection>& objects, const std::vector<Detection>& holes,
+                    MatchMode mode) const;
+  const Params& params() const { return p_; }
+
+ private:
+  Params p_;
+};
+
+}  // namespace kittwin::vision

@@ -1,0 +1,138 @@
+#include "vision/pipeline.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include "common/error.h"
+#include "vision/debug_draw.h"
+#include "vision/frame_io.h"
+
+namespace kittwin::vision {
+
+VisionParams VisionParams::FromParamSet(const ParamSet& s) {
+  VisionParams p;
+  p.range = RangeFilter::Params::Read(s);
+  p.edges = EdgeDetector::Params::Read(s);
+  p.contours = ContourFinder::Params::Read(s);
+  p.analysis = ContourAnalysis::Params::Read(s);
+  p.pca = Pca::Params::Read(s);
+  p.matcher = Matcher::Params::Read(s);
+  p.icp = Icp::Params::Read(s);
+  p.match_mode = ParseMatchMode(s.Choice("match_mode", "global", {"paper", "global"}));
+  p.icp_mode = ParseIcpMode(s.Choice("icp_mode", "robust", {"paper", "robust"}));
+  s.RejectUnknown();
+  return p;
+}
+
+std::vector<Detection> DetectionResult::Of(ViewKind view) const {
+  std::vector<Detection> out;
+  for (const auto& d : detections)
+    if (d.view == view) out.push_back(d);
+  return out;
+}
+
+std::vector<Eigen::Vector2d> PlanarOutline(const Detection& d) {
+  std::vector<Eigen::Vector2d> out;
+  out.reserve(d.contour_W.size());
+  for (const auto& p : d.contour_W) out.push_back(p.head<2>());
+  return out;
+}
+
+Pipeline::Pipeline(VisionParams p) : p_(std::move(p)) {}
+
+DetectionResult Pipeline::Detect(const PosedFrame& frame, ViewKind view, DebugSink* debug,
+                                 int first_id) const {
+  return DetectViews(frame, {view}, debug, first_id);
+}
+
+DetectionResult Pipeline::DetectBoth(const PosedFrame& frame, DebugSink* debug) const {
+  return DetectViews(frame, {ViewKind::kObjects, ViewKind::kHoles}, debug, 0);
+}
+
+DetectionResult Pipeline::DetectViews(const PosedFrame& frame, const std::vector<ViewKind>& views,
+                                      DebugSink* debug, int first_id) const {
+  const auto& K = frame.frame.K;
+  if (K.width <= 0 || K.height <= 0 ||
+      frame.frame.depth_mm.size() != static_cast<size_t>(K.width) * K.height) {
+    throw InputError("vision: frame has " + std::to_string(frame.frame.depth_mm.size()) +
+                     " depth pixels, expected width*height = " + std::to_string(K.width) + "x" +
+                     std::to_string(K.height));
+  }
+  if (K.fx <= 0 || K.fy <= 0) throw InputError("vision: frame intrinsics fx, fy must be positive");
+  const cv::Mat depth(K.height, K.width, CV_16UC1,
+                      const_cast<uint16_t*>(frame.frame.depth_mm.data()));
+  const RangeFilter range(p_.range);
+  const RangeFilter::Result rf = range.Apply(depth, K);
+  const EdgeDetector edges(p_.edges);
+  const EdgeDetector::Result ed =
+      edges.Apply(depth, rf.keep, [&](const cv::Mat1w& filled) {
+        return RangeFilter::InRange(filled, K, rf.near_mm, rf.far_mm);
+      });
+  const ContourFinder finder(p_.contours);
+  const ContourAnalysis analysis(p_.analysis, Pca(p_.pca));
+  DetectionResult out;
+  out.first_range_m = rf.first_range_m;
+  out.kept_pixels = rf.kept;
+  int id = first_id;
+  cv::Mat base;
+  if (debug) {
+    base = DepthPicture(depth);
+    const std::string tag = views.size() == 1 ? ToString(views[0]) : "frame";
+    debug->Save(tag + "_1_edges_raw", ed.raw);
+    debug->Save(tag + "_2_edges_cleaned", ed.cleaned);
+    debug->Save(tag + "_3_filtered_cloud", DepthPicture(depth, rf.keep));
+    debug->Save(tag + "_4_edges_kept", ed.kept);
+  }
+  for (ViewKind view : views) {
+    const auto cands = finder.Find(ed.kept, ed.depth_filled, rf.keep, K, frame.X_WC, view);
+    auto res = analysis.Analyse(cands, K, frame.X_WC, view, id);
+    id += static_cast<int>(res.detections.size());
+    if (debug) {
+      cv::Mat pic;
+      cv::cvtColor(ed.kept, pic, cv::COLOR_GRAY2BGR);
+      pic = pic * 0.5;
+      DrawDetections(pic, res.detections, res.rejected);
+      debug->Save(std::string(ToString(view)) + "_5_contours", pic);
+      debug->SetBase(view, base);
+      debug->SetDetections(view, res.detections);
+      if (view == ViewKind::kObjects) {
+        cv::Mat pca = base.clone();
+        DrawPca(pca, res.detections, K, frame.X_WC);
+        debug->Save("objects_6_pca", pca);
+      }
+    }
+    for (auto& d : res.detections) out.detections.push_back(std::move(d));
+    for (auto& r : res.rejected) out.rejected.push_back(std::move(r));
+  }
+  return out;
+}
+
+MatchResult Pipeline::Match(const std::vector<Detection>& objects,
+                            const std::vector<Detection>& holes, MatchMode mode,
+                            DebugSink* debug) const {
+  MatchResult r = Matcher(p_.matcher).Match(objects, holes, mode);
+  if (debug) {
+    cv::Mat ob = debug->Base(ViewKind::kObjects), hb = debug->Base(ViewKind::kHoles);
+    if (ob.empty()) ob = hb;
+    if (hb.empty()) hb = ob;
+    if (!ob.empty()) {
+      const bool same = ob.data == hb.data || (ob.size() == hb.size() && cv::norm(ob, hb) == 0);
+      debug->Save("matches", DrawMatches(ob, objects, hb, holes, r, same));
+    }
+  }
+  return r;
+}
+
+Axis Pipeline::PrincipalAxis(const Detection& d) const {
+  return Pca(p_.pca).Compute(PlanarOutline(d));
+}
+
+IcpResult Pipeline::HoleRotation(const Detection& object, const Detection& hole, IcpMode mode,
+                                 DebugSink* debug) const {
+  IcpResult r = Icp(p_.icp).Align(PlanarOutline(object), PlanarOutline(hole), mode);
+  if (debug) {
+    debug->Save("icp_" + std::to_string(object.id) + "_" + std::to_string(hole.id), DrawIcp(r));
+  }
+  return r;
+}
+
+}  // namespace kittwin::vision

@@ -1,0 +1,84 @@
+// The vision pipeline facade (paper section 3): range filter -> Canny edges + dilation-erosion
+// -> contours (cv::findContours, RETR_CCOMP) -> per-contour centroid, metric area, Hu moments,
+// PCA and rejection rules -> Hu + area matching -> ICP rotation. It knows nothing of the
+// simulator: input is a PosedFrame (uint16 mm depth, intrinsics, X_WC); outputs are in W (m).
+// VisionParams::FromParamSet reads the scene's whole vision: section and throws InputError on
+// an unknown key or a bad value. Expected outcomes (nothing found) are empty results.
+#pragma once
+
+#include <vector>
+
+#include "common/depth_frame.h"
+#include "common/params.h"
+#include "vision/contour_analysis.h"
+#include "vision/contour_finder.h"
+#include "vision/debug_sink.h"
+#include "vision/detection.h"
+#include "vision/edge_detector.h"
+#include "vision/icp.h"
+#include "vision/matcher.h"
+#include "vision/pca.h"
+#include "vision/range_filter.h"
+
+namespace kittwin::vision {
+
+struct VisionParams {
+  RangeFilter::Params range;
+  EdgeDetector::Params edges;
+  ContourFinder::Params contours;
+  ContourAnalysis::Params analysis;
+  Pca::Params pca;
+  Matcher::Params matcher;
+  Icp::Params icp;
+  MatchMode match_mode = MatchMode::kGlobal;  // key match_mode: paper | global
+  IcpMode icp_mode = IcpMode::kRobust;        // key icp_mode: paper | robust
+  /// Reads every stage's keys from the vision: section, then RejectUnknown().
+  static VisionParams FromParamSet(const ParamSet& section);
+};
+
+struct DetectionResult {
+  std::vector<Detection> detections;
+  std::vector<Rejection> rejected;
+  double first_range_m = 0;  // the range filter's first object
+  int kept_pixels = 0;
+
+  /// The detections of one view.
+  std::vector<Detection> Of(ViewKind view) const;
+};
+
+class Pipeline {
+ public:
+  Pipeline() = default;
+  explicit Pipeline(VisionParams p);
+
+  /// Detections of one view in one frame; ids from first_id. InputError if the frame's depth
+  /// does not have width*height pixels.
+  DetectionResult Detect(const PosedFrame& frame, ViewKind view, DebugSink* debug = nullptr,
+                         int first_id = 0) const;
+  /// Objects and holes of one frame (the edges are computed once); holes' ids follow the
+  /// objects'.
+  DetectionResult DetectBoth(const PosedFrame& frame, DebugSink* debug = nullptr) const;
+
+  /// Matches objects to holes (ids from the detections) with the cost of every pair.
+  MatchResult Match(const std::vector<Detection>& objects, const std::vector<Detection>& holes,
+                    MatchMode mode, DebugSink* debug = nullptr) const;
+
+  /// Principal axis of a detection's outline in the table plane.
+  Axis PrincipalAxis(const Detection& d) const;
+
+  /// Rotation of `hole` relative to `object` (about W z) by ICP on their outlines.
+  IcpResult HoleRotation(const Detection& object, const Detection& hole, IcpMode mode,
+                         DebugSink* debug = nullptr) const;
+
+  const VisionParams& params() const { return p_; }
+
+ private:
+  DetectionResult DetectViews(const PosedFrame& frame, const std::vector<ViewKind>& views,
+                              DebugSink* debug, int first_id) const;
+  VisionParams p_;
+};
+
+/// W xy of an outline.
+std::vector<Eigen::Vector2d> PlanarOutline(const Detection& d);
+
+}  // namespace kittwin::vision
