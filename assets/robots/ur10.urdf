@@ -57,12 +57,12 @@
       <inertia ixx="0.035718749999999994" ixy="0" ixz="0" iyy="0.41425177499999993" iyz="0" izz="0.41425177499999993"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0.1675" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.075" length="0.175"/></geometry>
+      <origin xyz="0 0 0.175" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.075" length="0.16"/></geometry>
     </visual>
     <collision>
-      <origin xyz="0 0 0.1675" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.075" length="0.175"/></geometry>
+      <origin xyz="0 0 0.175" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.075" length="0.16"/></geometry>
     </collision>
     <visual>
       <origin xyz="-0.31100000000000005 0 0.176" rpy="0 1.5707963267948966 0"/>
@@ -112,12 +112,12 @@
       <geometry><cylinder radius="0.045" length="0.4673"/></geometry>
     </collision>
     <visual>
-      <origin xyz="-0.5723 0 0.060000000000000005" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.045" length="0.11"/></geometry>
+      <origin xyz="-0.5723 0 0.055" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.045" length="0.09999999999999999"/></geometry>
     </visual>
     <collision>
-      <origin xyz="-0.5723 0 0.060000000000000005" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.045" length="0.11"/></geometry>
+      <origin xyz="-0.5723 0 0.055" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.045" length="0.09999999999999999"/></geometry>
     </collision>
   </link>
   <joint name="elbow_joint" type="revolute">

@@ -1,0 +1,34 @@
+// Time parameterisation of a joint-space path (straight between waypoints) into a
+// robot::JointTrajectory within per-joint velocity and acceleration limits (defaults: URScript's
+// movej, 1.05 rad/s and 1.4 rad/s^2 on every joint, below the UR10's 120/180 deg/s). The path is
+// cut into sections at corners sharper than corner_tolerance_rad; each section gets one
+// trapezoidal (or triangular) speed profile along its joint-space arc length, starting and ending
+// at rest, with the speed bound the most restrictive joint of the section allows. Joint-space
+// plans (few sharp corners) thus stop at each waypoint, like movej through waypoints; dense
+// Cartesian paths move in one smooth profile. Samples every sample_dt_s plus each section end.
+#pragma once
+
+#include <vector>
+
+#include "common/params.h"
+#include "robot/joint_trajectory.h"
+
+namespace kittwin::planning {
+
+struct TimingParams {
+  robot::JointVector max_velocity = robot::JointVector::Constant(1.05);      // rad/s
+  robot::JointVector max_acceleration = robot::JointVector::Constant(1.4);   // rad/s^2
+  double sample_dt_s = 0.008;           // 125 Hz, the CB3 control rate
+  double corner_tolerance_rad = 0.05;   // direction change that forces a stop
+
+  /// Reads max_joint_velocity, max_joint_acceleration (one number for all joints), sample_dt,
+  /// corner_tolerance.
+  static TimingParams FromParams(const ParamSet& params);
+};
+
+/// The timed trajectory along `path`. An empty path gives an empty trajectory, one waypoint a
+/// single knot at t = 0. Consecutive duplicate waypoints are skipped.
+robot::JointTrajectory TimeParameterize(const std::vector<robot::JointVector>& path,
+                                        const TimingParams& params = TimingParams());
+
+}  // namespace kittwin::planning
