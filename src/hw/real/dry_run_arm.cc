@@ -43,8 +43,7 @@ MotionResult DryRunArm::DoExecute(const robot::JointTrajectory& trajectory) {
     m << "the trajectory starts " << start_error << " rad away from the actual joints";
     refusal = m.str();
   } else {
-    const auto setpoints =
-        SampleTrajectory(trajectory, config_.servo_period_s, config_.time_scale);
+    const auto setpoints = SampleTrajectory(trajectory, config_.servo_period_s, config_.time_scale);
     if (auto why = CheckSetpoints(setpoints, config_.servo_period_s, config_.limits)) {
       refusal = *why;
     }

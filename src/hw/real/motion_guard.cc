@@ -97,14 +97,14 @@ std::optional<std::string> CheckSetpoints(const std::vector<robot::JointVector>&
       for (int j = 0; j < 6; ++j) {
         if (std::abs(qd[j]) > limits.max_joint_speed_rad_s * (1 + 1e-6)) {
           m << "setpoint " << i << ": " << kJoint[j] << " joint speed " << std::abs(qd[j])
-            << " rad/s exceeds the cell's cap of " << limits.max_joint_speed_rad_s
+            << " rad/s exceeds the cell's speed cap of " << limits.max_joint_speed_rad_s
             << " rad/s (raise arm.time_scale or re-plan slower)";
           return m.str();
         }
       }
       const double v = (p - p_prev).norm() / period_s;
       if (v > limits.max_tcp_speed_m_s * (1 + 1e-6)) {
-        m << "setpoint " << i << ": flange speed " << v << " m/s exceeds the cell's cap of "
+        m << "setpoint " << i << ": flange speed " << v << " m/s exceeds the cell's speed cap of "
           << limits.max_tcp_speed_m_s << " m/s (raise arm.time_scale or re-plan slower)";
         return m.str();
       }

@@ -68,9 +68,8 @@ void OpenniCamera::Open() {
     Close();
     throw RuntimeFailure(m);
   }
-  if (!impl_->device.isFile() &&
-      !SetMode(impl_->depth, config_.width, config_.height, config_.fps,
-               openni::PIXEL_FORMAT_DEPTH_1_MM)) {
+  if (!impl_->device.isFile() && !SetMode(impl_->depth, config_.width, config_.height, config_.fps,
+                                          openni::PIXEL_FORMAT_DEPTH_1_MM)) {
     const std::string m = OniError(where + ": depth mode " + std::to_string(config_.width) + "x" +
                                    std::to_string(config_.height) + " at " +
                                    std::to_string(config_.fps) + " fps, 1 mm, not supported");
@@ -79,8 +78,8 @@ void OpenniCamera::Open() {
   }
   if (config_.colour && impl_->device.hasSensor(openni::SENSOR_COLOR) &&
       impl_->colour.create(impl_->device, openni::SENSOR_COLOR) == openni::STATUS_OK) {
-    if (impl_->device.isFile() || SetMode(impl_->colour, config_.width, config_.height,
-                                          config_.fps, openni::PIXEL_FORMAT_RGB888)) {
+    if (impl_->device.isFile() || SetMode(impl_->colour, config_.width, config_.height, config_.fps,
+                                          openni::PIXEL_FORMAT_RGB888)) {
       impl_->has_colour = impl_->colour.start() == openni::STATUS_OK;
     } else {
       KITTWIN_LOG(kWarn, where << ": colour mode not supported; depth only");
@@ -89,8 +88,7 @@ void OpenniCamera::Open() {
     KITTWIN_LOG(kWarn, where << ": no colour stream; depth only");
   }
   if (config_.registration && impl_->has_colour &&
-      impl_->device.isImageRegistrationModeSupported(
-          openni::IMAGE_REGISTRATION_DEPTH_TO_COLOR)) {
+      impl_->device.isImageRegistrationModeSupported(openni::IMAGE_REGISTRATION_DEPTH_TO_COLOR)) {
     impl_->device.setImageRegistrationMode(openni::IMAGE_REGISTRATION_DEPTH_TO_COLOR);
   }
   if (impl_->device.isFile() && impl_->device.getPlaybackControl()) {
@@ -158,9 +156,9 @@ DepthFrame OpenniCamera::DoCapture() {
   out.K = impl_->K;
   const int w = f.getWidth(), h = f.getHeight();
   if (w != out.K.width || h != out.K.height) {
-    throw RuntimeFailure(where + ": depth frame is " + std::to_string(w) + "x" +
-                         std::to_string(h) + ", the stream said " + std::to_string(out.K.width) +
-                         "x" + std::to_string(out.K.height));
+    throw RuntimeFailure(where + ": depth frame is " + std::to_string(w) + "x" + std::to_string(h) +
+                         ", the stream said " + std::to_string(out.K.width) + "x" +
+                         std::to_string(out.K.height));
   }
   out.depth_mm.resize(static_cast<size_t>(w) * h);
   const auto* base = static_cast<const uint8_t*>(f.getData());

@@ -79,16 +79,41 @@ Eigen::Vector3d Vec3(const std::vector<double>& v) { return {v[0], v[1], v[2]}; 
 }  // namespace
 
 std::vector<std::string> RealCellConfigKeys() {
-  return {"arm.host", "arm.rtde_port", "arm.script_port", "arm.connect_timeout_s",
-          "arm.watchdog_s", "arm.script_start_timeout_s", "arm.ack_timeout_s",
-          "arm.settle_timeout_s", "arm.stream_stall_timeout_s", "arm.time_scale",
-          "arm.servo_lookahead_s", "arm.servo_gain", "arm.stop_decel_rad_s2",
-          "arm.start_tolerance_rad", "arm.max_joint_speed_rad_s", "arm.max_tcp_speed_m_s",
-          "arm.joint_min_rad", "arm.joint_max_rad", "workspace.min_m", "workspace.max_m",
-          "gripper.host", "gripper.port", "gripper.unit_id", "gripper.response_timeout_s",
-          "gripper.poll_period_s", "gripper.mode_change_timeout_s", "camera.device",
-          "camera.width", "camera.height", "camera.fps", "camera.colour", "camera.registration",
-          "camera.frame_timeout_s", "camera.oni_repeat", "hand_eye.translation_m",
+  return {"arm.host",
+          "arm.rtde_port",
+          "arm.script_port",
+          "arm.connect_timeout_s",
+          "arm.watchdog_s",
+          "arm.script_start_timeout_s",
+          "arm.ack_timeout_s",
+          "arm.settle_timeout_s",
+          "arm.stream_stall_timeout_s",
+          "arm.time_scale",
+          "arm.servo_lookahead_s",
+          "arm.servo_gain",
+          "arm.stop_decel_rad_s2",
+          "arm.start_tolerance_rad",
+          "arm.max_joint_speed_rad_s",
+          "arm.max_tcp_speed_m_s",
+          "arm.joint_min_rad",
+          "arm.joint_max_rad",
+          "workspace.min_m",
+          "workspace.max_m",
+          "gripper.host",
+          "gripper.port",
+          "gripper.unit_id",
+          "gripper.response_timeout_s",
+          "gripper.poll_period_s",
+          "gripper.mode_change_timeout_s",
+          "camera.device",
+          "camera.width",
+          "camera.height",
+          "camera.fps",
+          "camera.colour",
+          "camera.registration",
+          "camera.frame_timeout_s",
+          "camera.oni_repeat",
+          "hand_eye.translation_m",
           "hand_eye.rpy_rad"};
 }
 
@@ -131,8 +156,8 @@ RealCellConfig ParseRealCellConfig(const ParamSet& p) {
   a.limits.workspace_max_m = Vec3(Numbers(p, "workspace.max_m", 3, -2.0, 2.0, {}));
   for (int i = 0; i < 3; ++i) {
     if (!(a.limits.workspace_min_m[i] < a.limits.workspace_max_m[i])) {
-      throw InputError(Ctx(p) + ": keys 'workspace.min_m'/'workspace.max_m': min " +
-                       "xyz"[i] + std::string(" is not below max"));
+      throw InputError(Ctx(p) + ": keys 'workspace.min_m'/'workspace.max_m': min " + "xyz"[i] +
+                       std::string(" is not below max"));
     }
   }
 

@@ -17,7 +17,7 @@
 namespace kittwin::hw::real {
 
 struct RealCellConfig {
-  UrArmConfig arm;          // includes limits: joints, workspace box (base frame), speed caps
+  UrArmConfig arm;  // includes limits: joints, workspace box (base frame), speed caps
   RobotiqConfig gripper;
   OpenniConfig camera;
   Pose X_FC = Pose::Identity();  // hand-eye: camera (OpenCV axes) in the flange frame

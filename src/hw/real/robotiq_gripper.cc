@@ -66,11 +66,10 @@ void RobotiqGripper::Disconnect() {
 }
 
 void RobotiqGripper::Fail(const std::string& what, int err) {
-  const std::string message = Where() + ": " + what + ": " + modbus_strerror(err) +
-                              (err == ETIMEDOUT ? " (no answer within " +
-                                                      std::to_string(config_.response_timeout_s) +
-                                                      " s)"
-                                                : "");
+  const std::string message =
+      Where() + ": " + what + ": " + modbus_strerror(err) +
+      (err == ETIMEDOUT ? " (no answer within " + std::to_string(config_.response_timeout_s) + " s)"
+                        : "");
   last_error_ = message;
   throw RuntimeFailure(message);
 }
@@ -136,8 +135,8 @@ bool RobotiqGripper::DoActivate(double timeout_s) {
     s = Read();
     if (s.gACT && s.gIMC == 3) return true;
     if (s.gFLT != 0 && s.gFLT != 0x05) {  // 0x05: activation still running
-      last_error_ = Where() + ": activation failed, gFLT " + Hex(s.gFLT) + ": " +
-                    robotiq::FaultText(s.gFLT);
+      last_error_ =
+          Where() + ": activation failed, gFLT " + Hex(s.gFLT) + ": " + robotiq::FaultText(s.gFLT);
       KITTWIN_LOG(kError, last_error_);
       return false;
     }
@@ -204,8 +203,7 @@ GripperStatus RobotiqGripper::DoWaitForMotion(double timeout_s) {
   while (true) {
     const GripperStatus s = Read();
     if (s.gFLT != 0) {
-      last_error_ = Where() + ": fault " + Hex(s.gFLT) + ": " +
-                    robotiq::FaultText(s.gFLT);
+      last_error_ = Where() + ": fault " + Hex(s.gFLT) + ": " + robotiq::FaultText(s.gFLT);
       KITTWIN_LOG(kError, last_error_);
       return s;
     }

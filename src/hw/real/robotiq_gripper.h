@@ -22,7 +22,7 @@ struct RobotiqConfig {
   int port = robotiq::kDefaultPort;
   int unit_id = robotiq::kDefaultUnitId;
   double response_timeout_s = 0.5;
-  double poll_period_s = 0.01;          // status poll while waiting (the gripper updates at 100 Hz)
+  double poll_period_s = 0.01;  // status poll while waiting (the gripper updates at 100 Hz)
   double mode_change_timeout_s = 5.0;
 };
 

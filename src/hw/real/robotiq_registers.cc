@@ -86,17 +86,28 @@ GripperStatus DecodeStatus(const Bytes& b) {
 
 std::string FaultText(uint8_t f) {
   switch (f) {
-    case 0x00: return "none";
-    case 0x05: return "action delayed: activation must be completed first";
-    case 0x06: return "action delayed: mode change must be completed first";
-    case 0x07: return "the activation bit must be set first";
-    case 0x09: return "communication chip not ready (may be booting)";
-    case 0x0A: return "mode change fault: interference on the scissor axis (< 20 s)";
-    case 0x0B: return "automatic release in progress";
-    case 0x0D: return "activation fault: check that no interference blocks the fingers";
-    case 0x0E: return "mode change fault: interference on the scissor axis (> 20 s)";
-    case 0x0F: return "automatic release completed: reset and activate again";
-    default: break;
+    case 0x00:
+      return "none";
+    case 0x05:
+      return "action delayed: activation must be completed first";
+    case 0x06:
+      return "action delayed: mode change must be completed first";
+    case 0x07:
+      return "the activation bit must be set first";
+    case 0x09:
+      return "communication chip not ready (may be booting)";
+    case 0x0A:
+      return "mode change fault: interference on the scissor axis (< 20 s)";
+    case 0x0B:
+      return "automatic release in progress";
+    case 0x0D:
+      return "activation fault: check that no interference blocks the fingers";
+    case 0x0E:
+      return "mode change fault: interference on the scissor axis (> 20 s)";
+    case 0x0F:
+      return "automatic release completed: reset and activate again";
+    default:
+      break;
   }
   char buf[64];
   std::snprintf(buf, sizeof(buf), "unknown fault code 0x%02X", f);

@@ -31,8 +31,8 @@ struct Request {
   bool rGTO = false;
   bool rATR = false;
   bool rGLV = false;
-  bool rICF = false;  // individual finger control
-  bool rICS = false;  // individual scissor control
+  bool rICF = false;             // individual finger control
+  bool rICS = false;             // individual scissor control
   std::array<uint8_t, 4> rPR{};  // A, B, C, S
   std::array<uint8_t, 4> rSP{};
   std::array<uint8_t, 4> rFR{};

@@ -12,10 +12,14 @@ using rtde::PackageType;
 
 const char* ToString(RtdeHealth h) {
   switch (h) {
-    case RtdeHealth::kNotConnected: return "not connected";
-    case RtdeHealth::kStreaming: return "streaming";
-    case RtdeHealth::kWatchdog: return "state package late";
-    case RtdeHealth::kDisconnected: return "disconnected";
+    case RtdeHealth::kNotConnected:
+      return "not connected";
+    case RtdeHealth::kStreaming:
+      return "streaming";
+    case RtdeHealth::kWatchdog:
+      return "state package late";
+    case RtdeHealth::kDisconnected:
+      return "disconnected";
   }
   return "?";
 }
@@ -25,9 +29,8 @@ RtdeClient::RtdeClient(RtdeOptions options) : options_(std::move(options)) {}
 RtdeClient::~RtdeClient() { Close(); }
 
 std::vector<std::string> RtdeClient::OutputNames() {
-  std::vector<std::string> names = {"timestamp",     "actual_q",    "actual_qd",
-                                    "actual_TCP_pose", "robot_mode", "safety_mode",
-                                    "runtime_state"};
+  std::vector<std::string> names = {"timestamp",  "actual_q",    "actual_qd",    "actual_TCP_pose",
+                                    "robot_mode", "safety_mode", "runtime_state"};
   for (int i = 0; i < 4; ++i) names.push_back("output_int_register_" + std::to_string(24 + i));
   return names;
 }
@@ -44,8 +47,7 @@ std::string RtdeClient::Where() const {
 }
 
 rtde::Package RtdeClient::ReadPackage(double timeout_s, const std::string& step) {
-  const auto deadline =
-      std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   uint8_t buf[4096];
   while (true) {
     if (auto p = framer_.Pop()) return *p;
@@ -122,8 +124,8 @@ void RtdeClient::Connect() {
     for (size_t i = 0; i < types.size(); ++i) {
       auto t = rtde::ParseDataType(types[i]);
       if (!t) {
-        missing += (missing.empty() ? "" : ", ") + (i < outputs.size() ? outputs[i] : "?") +
-                   " (" + types[i] + ")";
+        missing += (missing.empty() ? "" : ", ") + (i < outputs.size() ? outputs[i] : "?") + " (" +
+                   types[i] + ")";
       } else {
         output_types_.push_back(*t);
       }
@@ -157,8 +159,10 @@ void RtdeClient::Connect() {
     }
     if (!in_use.empty()) {
       socket_.Close();
-      throw RuntimeFailure(Where() + ": input register(s) already in use by another RTDE client, "
-                           "fieldbus or URCap: " + in_use);
+      throw RuntimeFailure(Where() +
+                           ": input register(s) already in use by another RTDE client, "
+                           "fieldbus or URCap: " +
+                           in_use);
     }
     if (!missing.empty() || types.size() != inputs.size() || input_recipe_ == 0) {
       socket_.Close();
@@ -258,7 +262,8 @@ void RtdeClient::ReaderLoop() {
           s.robot_mode = static_cast<int32_t>(rtde::AsDouble(v[4]));
           s.safety_mode = static_cast<int32_t>(rtde::AsDouble(v[5]));
           s.runtime_state = static_cast<uint32_t>(rtde::AsDouble(v[6]));
-          for (int i = 0; i < 4; ++i) s.output_int[i] = static_cast<int32_t>(rtde::AsDouble(v[7 + i]));
+          for (int i = 0; i < 4; ++i)
+            s.output_int[i] = static_cast<int32_t>(rtde::AsDouble(v[7 + i]));
           {
             std::lock_guard<std::mutex> lock(mutex_);
             const double gap = std::chrono::duration<double>(now - last_package_).count();
@@ -316,8 +321,8 @@ bool RtdeClient::Send(const RtdeInputs& inputs) {
 
 bool RtdeClient::SendText(const std::string& message) {
   if (!socket_.is_open()) return false;
-  const auto bytes = rtde::Encode(PackageType::kTextMessage,
-                                  rtde::EncodeTextMessage({message, "kittwin", 3}));
+  const auto bytes =
+      rtde::Encode(PackageType::kTextMessage, rtde::EncodeTextMessage({message, "kittwin", 3}));
   std::lock_guard<std::mutex> lock(send_mutex_);
   return socket_.SendAll(bytes.data(), bytes.size());
 }

@@ -26,8 +26,8 @@ namespace kittwin::hw::real {
 
 /// One decoded state package of the standard output recipe.
 struct RtdeState {
-  uint64_t sequence = 0;   // 1, 2, ... packages received since Connect
-  double timestamp_s = 0;  // controller time
+  uint64_t sequence = 0;                    // 1, 2, ... packages received since Connect
+  double timestamp_s = 0;                   // controller time
   std::array<double, 6> actual_q{};         // rad
   std::array<double, 6> actual_qd{};        // rad/s
   std::array<double, 6> actual_TCP_pose{};  // m, rotation vector, in the base frame
@@ -54,9 +54,9 @@ const char* ToString(RtdeHealth h);
 struct RtdeOptions {
   std::string host = "127.0.0.1";
   int port = rtde::kDefaultPort;
-  double frequency_hz = 125.0;   // CB3 maximum
+  double frequency_hz = 125.0;  // CB3 maximum
   double connect_timeout_s = 2.0;
-  double watchdog_s = 0.1;       // a missed state package for longer = connection lost
+  double watchdog_s = 0.1;  // a missed state package for longer = connection lost
 };
 
 class RtdeClient {

@@ -13,11 +13,16 @@ struct TypeName {
   size_t size;
 };
 constexpr TypeName kTypes[] = {
-    {DataType::kBool, "BOOL", 1},          {DataType::kUint8, "UINT8", 1},
-    {DataType::kUint32, "UINT32", 4},      {DataType::kUint64, "UINT64", 8},
-    {DataType::kInt32, "INT32", 4},        {DataType::kDouble, "DOUBLE", 8},
-    {DataType::kVector3d, "VECTOR3D", 24}, {DataType::kVector6d, "VECTOR6D", 48},
-    {DataType::kVector6Int32, "VECTOR6INT32", 24}, {DataType::kVector6Uint32, "VECTOR6UINT32", 24},
+    {DataType::kBool, "BOOL", 1},
+    {DataType::kUint8, "UINT8", 1},
+    {DataType::kUint32, "UINT32", 4},
+    {DataType::kUint64, "UINT64", 8},
+    {DataType::kInt32, "INT32", 4},
+    {DataType::kDouble, "DOUBLE", 8},
+    {DataType::kVector3d, "VECTOR3D", 24},
+    {DataType::kVector6d, "VECTOR6D", 48},
+    {DataType::kVector6Int32, "VECTOR6INT32", 24},
+    {DataType::kVector6Uint32, "VECTOR6UINT32", 24},
 };
 }  // namespace
 
@@ -41,16 +46,26 @@ size_t SizeOf(DataType type) {
 
 Value ZeroValue(DataType type) {
   switch (type) {
-    case DataType::kBool: return false;
-    case DataType::kUint8: return uint8_t{0};
-    case DataType::kUint32: return uint32_t{0};
-    case DataType::kUint64: return uint64_t{0};
-    case DataType::kInt32: return int32_t{0};
-    case DataType::kDouble: return 0.0;
-    case DataType::kVector3d: return std::array<double, 3>{};
-    case DataType::kVector6d: return std::array<double, 6>{};
-    case DataType::kVector6Int32: return std::array<int32_t, 6>{};
-    case DataType::kVector6Uint32: return std::array<uint32_t, 6>{};
+    case DataType::kBool:
+      return false;
+    case DataType::kUint8:
+      return uint8_t{0};
+    case DataType::kUint32:
+      return uint32_t{0};
+    case DataType::kUint64:
+      return uint64_t{0};
+    case DataType::kInt32:
+      return int32_t{0};
+    case DataType::kDouble:
+      return 0.0;
+    case DataType::kVector3d:
+      return std::array<double, 3>{};
+    case DataType::kVector6d:
+      return std::array<double, 6>{};
+    case DataType::kVector6Int32:
+      return std::array<int32_t, 6>{};
+    case DataType::kVector6Uint32:
+      return std::array<uint32_t, 6>{};
   }
   return 0.0;
 }
@@ -177,12 +192,18 @@ std::string Reader::Bytes(size_t n) {
 
 Value Reader::Get(DataType type) {
   switch (type) {
-    case DataType::kBool: return U8() != 0;
-    case DataType::kUint8: return U8();
-    case DataType::kUint32: return U32();
-    case DataType::kUint64: return U64();
-    case DataType::kInt32: return I32();
-    case DataType::kDouble: return F64();
+    case DataType::kBool:
+      return U8() != 0;
+    case DataType::kUint8:
+      return U8();
+    case DataType::kUint32:
+      return U32();
+    case DataType::kUint64:
+      return U64();
+    case DataType::kInt32:
+      return I32();
+    case DataType::kDouble:
+      return F64();
     case DataType::kVector3d: {
       std::array<double, 3> a;
       for (auto& x : a) x = F64();

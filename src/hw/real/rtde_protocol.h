@@ -46,8 +46,9 @@ std::optional<DataType> ParseDataType(std::string_view name);
 const char* ToString(DataType type);
 size_t SizeOf(DataType type);  // bytes on the wire
 
-using Value = std::variant<bool, uint8_t, uint32_t, uint64_t, int32_t, double, std::array<double, 3>,
-                           std::array<double, 6>, std::array<int32_t, 6>, std::array<uint32_t, 6>>;
+using Value =
+    std::variant<bool, uint8_t, uint32_t, uint64_t, int32_t, double, std::array<double, 3>,
+                 std::array<double, 6>, std::array<int32_t, 6>, std::array<uint32_t, 6>>;
 /// The zero value of a type (the variant alternative that matches it).
 Value ZeroValue(DataType type);
 /// The value as a double (vectors: their first element); for logs and simple registers.

@@ -22,17 +22,23 @@ double SecondsSince(std::chrono::steady_clock::time_point t0) {
 }  // namespace
 
 std::string UrArm::RobotModeName(int m) {
-  static const char* names[] = {"no controller", "disconnected", "confirm safety", "booting",
-                                "power off",     "power on",     "idle",           "backdrive",
-                                "running"};
+  static const char* names[] = {"no controller", "disconnected", "confirm safety",
+                                "booting",       "power off",    "power on",
+                                "idle",          "backdrive",    "running"};
   const std::string n = (m >= -1 && m <= 7) ? names[m + 1] : "unknown";
   return std::to_string(m) + " (" + n + ")";
 }
 
 std::string UrArm::SafetyModeName(int m) {
-  static const char* names[] = {"normal",           "reduced",         "protective stop",
-                                "recovery",         "safeguard stop",  "system emergency stop",
-                                "robot emergency stop", "violation",   "fault"};
+  static const char* names[] = {"normal",
+                                "reduced",
+                                "protective stop",
+                                "recovery",
+                                "safeguard stop",
+                                "system emergency stop",
+                                "robot emergency stop",
+                                "violation",
+                                "fault"};
   const std::string n = (m >= 1 && m <= 9) ? names[m - 1] : "unknown";
   return std::to_string(m) + " (" + n + ")";
 }
@@ -72,8 +78,8 @@ void UrArm::Connect() {
   rtde_->Send(Inputs(0, UrCommand::kNone, robot::JointVector::Zero(), 0, false));
 
   {
-    TcpSocket script = TcpSocket::Connect(config_.host, config_.script_port,
-                                          config_.connect_timeout_s);
+    TcpSocket script =
+        TcpSocket::Connect(config_.host, config_.script_port, config_.connect_timeout_s);
     std::string program = ControlScript();
     if (program.empty() || program.back() != '\n') program += '\n';
     if (!script.SendAll(program)) {
@@ -171,15 +177,14 @@ std::optional<MotionResult> UrArm::CheckDuringMotion(const RtdeState& s, int32_t
                         "the robot left running mode: " + RobotModeName(s.robot_mode)};
   }
   if (s.runtime_state != kRuntimePlaying) {
-    return MotionResult{MotionStatus::kProtectiveStop,
-                        std::string(kControlProgramName) + " stopped (runtime state " +
-                            RuntimeStateName(s.runtime_state) + ")"};
+    return MotionResult{MotionStatus::kProtectiveStop, std::string(kControlProgramName) +
+                                                           " stopped (runtime state " +
+                                                           RuntimeStateName(s.runtime_state) + ")"};
   }
   const int32_t ack = s.output_int[reg::kOutAckId - reg::kFirstOutInt];
   const int32_t status = s.output_int[reg::kOutStatus - reg::kFirstOutInt];
   if (ack == id && status == static_cast<int32_t>(UrCommandStatus::kError)) {
-    const auto e =
-        static_cast<UrCommandError>(s.output_int[reg::kOutError - reg::kFirstOutInt]);
+    const auto e = static_cast<UrCommandError>(s.output_int[reg::kOutError - reg::kFirstOutInt]);
     const std::string m = std::string(kControlProgramName) + " reports: " + ToString(e);
     if (e == UrCommandError::kStreamStalled) return MotionResult{MotionStatus::kConnectionLost, m};
     if (e == UrCommandError::kNotSettled) return MotionResult{MotionStatus::kTimeout, m};
@@ -196,8 +201,8 @@ void UrArm::SendStopCommand() {
 
 void UrArm::SendStopScript() {
   try {
-    TcpSocket script = TcpSocket::Connect(config_.host, config_.script_port,
-                                          config_.connect_timeout_s);
+    TcpSocket script =
+        TcpSocket::Connect(config_.host, config_.script_port, config_.connect_timeout_s);
     script.SendAll(StopScript(config_.stop_decel_rad_s2));
     script.ShutdownWrite();
   } catch (const RuntimeFailure& e) {
@@ -238,8 +243,7 @@ MotionResult UrArm::DoExecute(const robot::JointTrajectory& trajectory) {
       << config_.start_tolerance_rad << " rad)";
     return {MotionStatus::kRejected, m.str()};
   }
-  const auto setpoints =
-      SampleTrajectory(trajectory, config_.servo_period_s, config_.time_scale);
+  const auto setpoints = SampleTrajectory(trajectory, config_.servo_period_s, config_.time_scale);
   if (auto why = CheckSetpoints(setpoints, config_.servo_period_s, config_.limits)) {
     return {MotionStatus::kRejected, *why};
   }
@@ -274,8 +278,8 @@ MotionResult UrArm::DoExecute(const robot::JointTrajectory& trajectory) {
     if (auto fault = CheckDuringMotion(*s, id)) return Fault(fault->status, fault->message);
     last_target_ = setpoints[i];
     const bool end = i + 1 == setpoints.size();
-    if (!rtde_->Send(Inputs(id, UrCommand::kServoStream, setpoints[i], static_cast<int32_t>(i),
-                            end))) {
+    if (!rtde_->Send(
+            Inputs(id, UrCommand::kServoStream, setpoints[i], static_cast<int32_t>(i), end))) {
       return Fault(MotionStatus::kConnectionLost, "could not write a setpoint");
     }
   }

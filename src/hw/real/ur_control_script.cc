@@ -6,11 +6,16 @@ namespace kittwin::hw::real {
 
 const char* ToString(UrCommandError e) {
   switch (e) {
-    case UrCommandError::kNone: return "none";
-    case UrCommandError::kStreamStalled: return "setpoint stream stalled";
-    case UrCommandError::kUnknownCommand: return "unknown command";
-    case UrCommandError::kAborted: return "aborted by a newer command";
-    case UrCommandError::kNotSettled: return "did not settle at the final setpoint";
+    case UrCommandError::kNone:
+      return "none";
+    case UrCommandError::kStreamStalled:
+      return "setpoint stream stalled";
+    case UrCommandError::kUnknownCommand:
+      return "unknown command";
+    case UrCommandError::kAborted:
+      return "aborted by a newer command";
+    case UrCommandError::kNotSettled:
+      return "did not settle at the final setpoint";
   }
   return "unknown error code";
 }
