@@ -175,14 +175,15 @@ void RobotiqGripperPeer::Loop() {
         functions_.push_back(query[7]);
       }
       if (silent_) continue;
+      if (query[7] == 16 && rc >= 13 + 2 * robotiq::kNumRegisters) {
+        // Record the request before replying, so a client that got its answer sees it here.
+        robotiq::Bytes b{};
+        std::copy(query + 13, query + 13 + 2 * robotiq::kNumRegisters, b.begin());
+        std::lock_guard<std::mutex> lock(mutex_);
+        request_ = robotiq::DecodeRequest(b);
+      }
       step_model();
       modbus_reply(ctx, query, rc, map);
-      if (query[7] == 16) {
-        robotiq::Registers regs{};
-        std::copy(map->tab_registers, map->tab_registers + robotiq::kNumRegisters, regs.begin());
-        std::lock_guard<std::mutex> lock(mutex_);
-        request_ = robotiq::DecodeRequest(robotiq::UnpackRegisters(regs));
-      }
     }
     modbus_close(ctx);  // closes the client socket; the listener stays
   }
