@@ -1,1 +1,37 @@
-# kittwin_task: not written yet.
+# kittwin_task: the kitting strategy against the hw interfaces, vision and planning only.
+# It must NEVER link physics, render, scene (truth) or a hw backend: checked below at configure
+# time and by tests/task/task_layering_test (sources) so that no success rate is ever a lie.
+set(KITTWIN_TASK_SOURCES strategy_params.cc task_geometry.cc kitting_task.cc)
+set(KITTWIN_TASK_DEPS kittwin_hw kittwin_robot kittwin_common Eigen3::Eigen)
+if(TARGET kittwin_vision)
+  list(APPEND KITTWIN_TASK_SOURCES vision_perception.cc)
+  list(APPEND KITTWIN_TASK_DEPS kittwin_vision)
+endif()
+if(TARGET kittwin_planning AND EXISTS ${PROJECT_SOURCE_DIR}/src/planning/planner.cc
+   AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/planning_motion.cc)
+  list(APPEND KITTWIN_TASK_SOURCES planning_motion.cc)
+  list(APPEND KITTWIN_TASK_DEPS kittwin_planning)
+endif()
+kittwin_add_library(kittwin_task SOURCES ${KITTWIN_TASK_SOURCES} DEPS ${KITTWIN_TASK_DEPS})
+
+# The layering rule, enforced: walk the link closure of kittwin_task.
+function(kittwin_task_forbidden_check target)
+  set(seen "")
+  set(todo ${target})
+  while(todo)
+    list(POP_FRONT todo t)
+    if(t IN_LIST seen OR NOT TARGET ${t})
+      continue()
+    endif()
+    list(APPEND seen ${t})
+    if(t MATCHES "^kittwin_(physics|render|scene|hw_sim|hw_real|hw_replay|bench)$")
+      message(FATAL_ERROR "kittwin_task links ${t}: the task may not see ground truth "
+                          "(physics, render, scene) or a hardware backend")
+    endif()
+    get_target_property(deps ${t} LINK_LIBRARIES)
+    if(deps)
+      list(APPEND todo ${deps})
+    endif()
+  endwhile()
+endfunction()
+kittwin_task_forbidden_check(kittwin_task)

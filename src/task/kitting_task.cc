@@ -1,0 +1,419 @@
+#include "task/kitting_task.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/error.h"
+#include "common/log.h"
+#include "task/task_geometry.h"
+
+namespace kittwin::task {
+
+const char* ToString(PlanOutcome o) {
+  switch (o) {
+    case PlanOutcome::kSolved: return "solved";
+    case PlanOutcome::kNoPath: return "no_path";
+    case PlanOutcome::kInvalidStart: return "invalid_start";
+    case PlanOutcome::kInvalidGoal: return "invalid_goal";
+    case PlanOutcome::kIkFailed: return "ik_failed";
+  }
+  return "no_path";
+}
+
+const char* ToString(AttemptStatus s) {
+  switch (s) {
+    case AttemptStatus::kPlaced: return "placed";
+    case AttemptStatus::kNoHole: return "no_hole";
+    case AttemptStatus::kNotSeen: return "not_seen";
+    case AttemptStatus::kPlanner: return "planner";
+    case AttemptStatus::kGraspLost: return "grasp_lost";
+    case AttemptStatus::kArmStopped: return "arm_stopped";
+  }
+  return "placed";
+}
+
+KittingTask::KittingTask(const CellDescription& cell, const StrategyParams& params,
+                         TaskHardware hw, Perception& perception, Motion& motion)
+    : cell_(cell), p_(params), hw_(hw), perception_(perception), motion_(motion) {
+  KITTWIN_DEMAND(hw_.arm && hw_.gripper && hw_.camera && hw_.clock);
+}
+
+double KittingTask::CurrentYaw() {
+  const Eigen::Matrix3d R = cell_.X_WR.linear() * hw_.arm->GetState().X_BF.linear();
+  return std::atan2(R(1, 0), R(0, 0));
+}
+
+PosedFrame KittingTask::Look(const std::string& step) {
+  PosedFrame pf;
+  pf.frame = hw_.camera->Capture();
+  pf.X_WC = cell_.X_WR * hw_.arm->GetState().X_BF * cell_.X_FC;
+  if (observer_) observer_->OnFrame(step, pf);
+  return pf;
+}
+
+std::optional<Blob> KittingTask::Nearest(const std::vector<Blob>& blobs,
+                                         const Eigen::Vector2d& p) const {
+  std::optional<Blob> best;
+  double best_d = p_.search_radius_m;
+  for (const Blob& b : blobs) {
+    const double d = (b.centroid_W - p).norm();
+    if (d <= best_d) {
+      best_d = d;
+      best = b;
+    }
+  }
+  return best;
+}
+
+KittingTask::Move KittingTask::Execute(const MotionPlan& plan, AttemptReport* a,
+                                       const std::string& stage) {
+  if (plan.trajectory.empty()) return Move::kOk;
+  const hw::MotionResult r = hw_.arm->Execute(plan.trajectory);
+  if (r.ok()) return Move::kOk;
+  a->status = AttemptStatus::kArmStopped;
+  a->stage = stage;
+  a->message = std::string(hw::ToString(r.status)) + ": " + r.message;
+  return Move::kArm;
+}
+
+KittingTask::Move KittingTask::MoveFree(const Pose& X_WF, AttemptReport* a,
+                                        const std::string& stage) {
+  const robot::JointVector q = hw_.arm->GetState().q;
+  const int tries = 1 + (p_.check_trajectories ? p_.max_replans : 0);
+  MotionPlan last;
+  for (int k = 0; k < tries; ++k) {
+    MotionPlan plan = motion_.PlanTo(q, X_WF, planner_rng_.Next());
+    ++a->plans;
+    if (k > 0) ++a->replans;
+    if (plan.ok() && p_.check_trajectories && !motion_.Check(plan.trajectory)) {
+      plan.outcome = PlanOutcome::kNoPath;
+      plan.message = "the trajectory failed the re-check";
+    }
+    if (plan.ok()) return Execute(plan, a, stage);
+    last = plan;
+  }
+  a->status = AttemptStatus::kPlanner;
+  a->planner = last.outcome;
+  a->stage = stage;
+  a->message = last.message;
+  return Move::kPlanner;
+}
+
+KittingTask::Move KittingTask::MoveLine(const Pose& X_WF, AttemptReport* a,
+                                        const std::string& stage) {
+  const robot::JointVector q = hw_.arm->GetState().q;
+  MotionPlan plan = motion_.PlanLine(q, X_WF);
+  ++a->plans;
+  if (plan.ok() && p_.check_trajectories && !motion_.Check(plan.trajectory)) {
+    plan.outcome = PlanOutcome::kNoPath;
+    plan.message = "the line failed the re-check";
+  }
+  if (!plan.ok()) {
+    a->status = AttemptStatus::kPlanner;
+    a->planner = plan.outcome;
+    a->stage = stage;
+    a->message = plan.message;
+    return Move::kPlanner;
+  }
+  return Execute(plan, a, stage);
+}
+
+bool KittingTask::Close() {
+  hw_.gripper->Command(static_cast<uint8_t>(p_.close_position), static_cast<uint8_t>(p_.grip_speed),
+                       static_cast<uint8_t>(p_.grip_force));
+  hw_.gripper->WaitForMotion(3.0);
+  if (p_.settle_s > 0) hw_.clock->Sleep(p_.settle_s);
+  const hw::GripperStatus st = hw_.gripper->GetStatus();
+  int contact = 0;
+  for (int i = 0; i < 3; ++i) contact += st.gDT[i] == 2 ? 1 : 0;
+  return contact >= 2;
+}
+
+void KittingTask::Open() {
+  hw_.gripper->Command(static_cast<uint8_t>(p_.open_position), static_cast<uint8_t>(p_.grip_speed),
+                       static_cast<uint8_t>(p_.grip_force));
+  hw_.gripper->WaitForMotion(3.0);
+  if (p_.settle_s > 0) hw_.clock->Sleep(p_.settle_s);
+}
+
+void KittingTask::SetObstacles(int skip_object) {
+  const double table_z = cell_.table_top_z();
+  std::vector<PerceivedObstacle> obs;
+  for (size_t i = 0; i < report_.objects.size(); ++i) {
+    if (static_cast<int>(i) == skip_object || placed_[i]) continue;
+    const Blob& b = report_.objects[i];
+    obs.push_back({"object_" + std::to_string(i), b.outline_W, table_z, b.top_z_W});
+  }
+  if (!report_.holes.empty()) {
+    std::vector<Eigen::Vector2d> pts;
+    double top = table_z;
+    for (const Blob& h : report_.holes) {
+      pts.insert(pts.end(), h.outline_W.begin(), h.outline_W.end());
+      top = std::max(top, h.top_z_W);
+    }
+    // The plate itself is not seen, only its pockets: its hull grown by a wall's width.
+    obs.push_back({"box", Grow(ConvexHull(pts), 0.015), table_z, top});
+  }
+  motion_.SetObstacles(obs);
+}
+
+void KittingTask::Attempt(int obj, AttemptReport& a) {
+  const double table_z = cell_.table_top_z();
+  if (a.hole < 0) {
+    a.status = AttemptStatus::kNoHole;
+    a.stage = "match";
+    return;
+  }
+  const Blob overview_hole = report_.holes[a.hole];
+  const double look_yaw = CurrentYaw();
+
+  // 1. Close look above the object (the camera straight above its centroid).
+  SetObstacles(obj);
+  const Pose X_look = FlangeForCamera(
+      {a.object_centroid_W.x(), a.object_centroid_W.y(), table_z + p_.close_look_height_m},
+      look_yaw, cell_.X_FC);
+  if (MoveFree(X_look, &a, "look_object") != Move::kOk) return;
+  std::optional<Blob> b = Nearest(perception_.Objects(Look("close_object")), a.object_centroid_W);
+  if (!b) {
+    a.status = AttemptStatus::kNotSeen;
+    a.stage = "look_object";
+    return;
+  }
+
+  // 2. Grasp across the principal axis, release, look again from the same pose; repeat until
+  // the last release moved the part less than the threshold (improved) or once (paper).
+  Eigen::Vector2d grasp_xy = b->centroid_W;
+  double yaw_g = GraspYaw(perception_.PrincipalAngle(*b), p_.closing_axis, look_yaw);
+  const double height = std::max(0.002, b->top_z_W - table_z);
+  const double depth = std::min(p_.grasp_depth_m, 0.6 * height);
+  double top_z = b->top_z_W;
+  Eigen::Vector2d shift = Eigen::Vector2d::Zero();
+  Blob last = *b;
+  const int final_at = p_.regrasp_until_settled ? p_.max_grasps : 2;
+  if (observer_) observer_->OnEvent(TaskEvent::kBeforeFirstGrasp, a);
+  auto descend_and_close = [&](bool* held) -> Move {
+    const double approach_z = top_z + p_.approach_height_m;
+    if (Move m = MoveFree(FlangeForTool({grasp_xy.x(), grasp_xy.y(), approach_z}, yaw_g, cell_.X_FT),
+                          &a, "approach_object");
+        m != Move::kOk) {
+      return m;
+    }
+    if (Move m = MoveLine(FlangeForTool({grasp_xy.x(), grasp_xy.y(), top_z - depth}, yaw_g, cell_.X_FT),
+                          &a, "descend_object");
+        m != Move::kOk) {
+      return m;
+    }
+    *held = Close();
+    ++a.grasps;
+    return Move::kOk;
+  };
+  Open();
+  while (a.grasps + 1 < final_at) {
+    bool held = false;
+    if (descend_and_close(&held) != Move::kOk) return;
+    Open();
+    if (MoveLine(FlangeForTool({grasp_xy.x(), grasp_xy.y(), top_z + p_.approach_height_m}, yaw_g,
+                               cell_.X_FT),
+                 &a, "lift_empty") != Move::kOk) {
+      return;
+    }
+    if (MoveFree(X_look, &a, "look_again") != Move::kOk) return;
+    std::optional<Blob> again = Nearest(perception_.Objects(Look("look_again")), grasp_xy);
+    if (observer_) observer_->OnEvent(TaskEvent::kFirstReleaseDone, a);
+    if (!again) {
+      a.status = AttemptStatus::kNotSeen;
+      a.stage = "look_again";
+      return;
+    }
+    shift = again->centroid_W - grasp_xy;
+    a.slip_measured_W = shift;
+    last = *again;
+    top_z = again->top_z_W;
+    if (!p_.regrasp_until_settled || shift.norm() <= p_.regrasp_threshold_m) break;
+    // It moved: centre the next grasp on where it is now.
+    grasp_xy = again->centroid_W;
+    yaw_g = GraspYaw(perception_.PrincipalAngle(*again), p_.closing_axis, yaw_g);
+    shift.setZero();
+  }
+
+  // 3. The final grasp, from the same pose as the last one; the part's centroid is `shift` away
+  // from the tool point.
+  bool held = false;
+  if (descend_and_close(&held) != Move::kOk) return;
+  const double grasp_z = top_z - depth;
+  if (!held) {
+    a.status = AttemptStatus::kGraspLost;
+    a.stage = "grasp";
+    Open();
+    MoveLine(FlangeForTool({grasp_xy.x(), grasp_xy.y(), top_z + p_.approach_height_m}, yaw_g,
+                           cell_.X_FT),
+             &a, "lift_empty");
+    if (a.status == AttemptStatus::kPlanner || a.status == AttemptStatus::kArmStopped) {
+      a.status = AttemptStatus::kGraspLost;  // the grasp was the first failure
+    }
+    return;
+  }
+  if (observer_) observer_->OnEvent(TaskEvent::kFinalGraspClosed, a);
+  {
+    PerceivedObstacle held_obs{"held", last.outline_W, table_z, top_z};
+    motion_.SetHeld(held_obs, cell_.X_WR * hw_.arm->GetState().X_BF);
+  }
+  placed_[obj] = true;  // no longer an obstacle where it lay
+  SetObstacles(-1);
+  const double transit_z =
+      std::max(table_z + p_.transit_height_m, top_z + p_.approach_height_m);
+  if (MoveLine(FlangeForTool({grasp_xy.x(), grasp_xy.y(), transit_z}, yaw_g, cell_.X_FT), &a,
+               "lift") != Move::kOk) {
+    return;
+  }
+
+  // 4. Close look above the matched hole, ICP for the rotation, the shift carried along.
+  const Pose X_hole_look = FlangeForCamera(
+      {overview_hole.centroid_W.x(), overview_hole.centroid_W.y(), table_z + p_.close_look_height_m},
+      yaw_g, cell_.X_FC);
+  if (MoveFree(X_hole_look, &a, "look_hole") != Move::kOk) return;
+  Blob hole = overview_hole;
+  if (std::optional<Blob> h = Nearest(perception_.Holes(Look("close_hole")), overview_hole.centroid_W)) {
+    hole = *h;
+  }
+  const double rotation = perception_.HoleRotation(last, hole, p_.robust_icp);
+  a.place_rotation_rad = rotation;
+  const double yaw_p = yaw_g + rotation;
+  const Eigen::Vector2d carried = CarriedOffset(shift, yaw_g, yaw_p);
+  Eigen::Vector2d target = hole.centroid_W - carried;
+  const double tool_above_bottom = grasp_z - table_z;
+  double release_z = hole.top_z_W + p_.release_gap_m + tool_above_bottom;
+
+  // 5. Place, release, retreat; with the closed loop, look at the result and correct it.
+  auto place = [&](double yaw, const Eigen::Vector2d& xy, double z) -> Move {
+    a.place_target_W = xy;
+    if (Move m = MoveFree(FlangeForTool({xy.x(), xy.y(), z + p_.approach_height_m}, yaw, cell_.X_FT),
+                          &a, "approach_hole");
+        m != Move::kOk) {
+      return m;
+    }
+    if (Move m = MoveLine(FlangeForTool({xy.x(), xy.y(), z}, yaw, cell_.X_FT), &a, "descend_hole");
+        m != Move::kOk) {
+      return m;
+    }
+    Open();
+    motion_.SetHeld(std::nullopt, Pose::Identity());
+    if (observer_) observer_->OnEvent(TaskEvent::kReleased, a);
+    return MoveLine(FlangeForTool({xy.x(), xy.y(), z + p_.approach_height_m}, yaw, cell_.X_FT), &a,
+                    "retreat");
+  };
+  if (place(yaw_p, target, release_z) != Move::kOk) return;
+
+  if (p_.closed_loop_place) {
+    double yaw = yaw_p;
+    for (int c = 0; c < p_.max_place_corrections; ++c) {
+      if (MoveFree(FlangeForCamera({hole.centroid_W.x(), hole.centroid_W.y(),
+                                    table_z + p_.close_look_height_m},
+                                   yaw, cell_.X_FC),
+                   &a, "check_place") != Move::kOk) {
+        return;
+      }
+      std::optional<Blob> seen = Nearest(perception_.Objects(Look("check_place")), hole.centroid_W);
+      if (!seen) break;  // nothing stands out of the pocket
+      const Eigen::Vector2d err = hole.centroid_W - seen->centroid_W;
+      const double rot = perception_.HoleRotation(*seen, hole, p_.robust_icp);
+      if (err.norm() <= p_.place_tolerance_m && std::abs(rot) <= p_.place_angle_tolerance_rad) break;
+      // Pick it up where it is (centred on what the camera sees) and put it down again.
+      ++a.corrections;
+      grasp_xy = seen->centroid_W;
+      top_z = seen->top_z_W;
+      yaw_g = GraspYaw(perception_.PrincipalAngle(*seen), p_.closing_axis, yaw);
+      bool again = false;
+      if (descend_and_close(&again) != Move::kOk) return;
+      if (!again) {
+        Open();
+        break;
+      }
+      const double bottom = seen->top_z_W - height;
+      const double above_bottom = (top_z - depth) - bottom;
+      if (MoveLine(FlangeForTool({grasp_xy.x(), grasp_xy.y(), top_z + p_.approach_height_m}, yaw_g,
+                                 cell_.X_FT),
+                   &a, "lift_correction") != Move::kOk) {
+        return;
+      }
+      yaw = yaw_g + rot;
+      if (place(yaw, hole.centroid_W, hole.top_z_W + p_.release_gap_m + above_bottom) != Move::kOk) {
+        return;
+      }
+    }
+  }
+  a.status = AttemptStatus::kPlaced;
+  a.stage = "done";
+}
+
+TaskReport KittingTask::Run(Rng& rng, TaskObserver* observer) {
+  observer_ = observer;
+  report_ = TaskReport{};
+  planner_rng_ = rng.Derive("planner");
+  const double table_z = cell_.table_top_z();
+
+  if (!hw_.gripper->GetStatus().gACT && !hw_.gripper->Activate(5.0)) {
+    throw RuntimeFailure("the gripper did not activate");
+  }
+  hw_.gripper->SetMode(p_.gripper_mode == "pinch"  ? hw::GripperMode::kPinch
+                       : p_.gripper_mode == "wide" ? hw::GripperMode::kWide
+                                                   : hw::GripperMode::kBasic);
+  Open();
+
+  // Overviews of the parts' area and of the box's area.
+  auto overview = [&](const std::string& view, const AreaXY& area, const std::string& step,
+                      AttemptReport* a) -> std::optional<PosedFrame> {
+    Pose X_WF;
+    if (auto it = cell_.views.find(view); it != cell_.views.end()) {
+      X_WF = it->second * cell_.X_FC.inverse();
+    } else {
+      X_WF = FlangeForCamera({area.center().x(), area.center().y(), table_z + p_.overview_height_m},
+                             CurrentYaw(), cell_.X_FC);
+    }
+    if (MoveFree(X_WF, a, step) != Move::kOk) return std::nullopt;
+    return Look(step);
+  };
+  AttemptReport setup;
+  std::optional<PosedFrame> parts = overview(p_.parts_view, cell_.parts_area, "parts_overview", &setup);
+  if (parts) report_.objects = perception_.Objects(*parts);
+  std::optional<PosedFrame> box = overview(p_.box_view, cell_.box_area, "box_overview", &setup);
+  if (box) report_.holes = perception_.Holes(*box);
+  if (!parts || !box) {
+    KITTWIN_LOG(kWarn, "overview failed: " << setup.stage << ": " << setup.message);
+  }
+  report_.matches = perception_.Match(report_.objects, report_.holes, p_.global_matching);
+  report_.matches.resize(report_.objects.size(), -1);
+  placed_.assign(report_.objects.size(), false);
+  if (observer_) observer_->OnEvent(TaskEvent::kOverviewsDone, setup);
+
+  // Every object in a random order.
+  std::vector<int> order(report_.objects.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  Rng order_rng = rng.Derive("order");
+  for (size_t i = order.size(); i > 1; --i) {
+    std::swap(order[i - 1], order[order_rng.UniformInt(0, static_cast<int64_t>(i) - 1)]);
+  }
+  report_.order = order;
+  for (size_t k = 0; k < order.size(); ++k) {
+    AttemptReport a;
+    a.order = static_cast<int>(k);
+    a.object = order[k];
+    a.object_centroid_W = report_.objects[a.object].centroid_W;
+    a.hole = report_.matches[a.object];
+    if (a.hole >= 0) a.hole_centroid_W = report_.holes[a.hole].centroid_W;
+    a.t_start_s = hw_.clock->Now();
+    Attempt(a.object, a);
+    if (a.status != AttemptStatus::kPlaced) {
+      // Whatever happened, do not carry a part on to the next one.
+      motion_.SetHeld(std::nullopt, Pose::Identity());
+      if (a.grasps > 0) Open();
+    }
+    a.t_end_s = hw_.clock->Now();
+    report_.attempts.push_back(a);
+    if (observer_) observer_->OnAttempt(a);
+  }
+  observer_ = nullptr;
+  return report_;
+}
+
+}  // namespace kittwin::task

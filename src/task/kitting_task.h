@@ -1,0 +1,121 @@
+// The kitting strategy of Rofalis et al. 2016 (section 3) and its improved variant, written only
+// against the hardware interfaces (hw::Arm, Gripper, RgbdCamera, Clock), a Perception and a
+// Motion port and the CellDescription: it never sees ground truth, so the same code drives the
+// real cell. Run() reports what the task measured per attempt; the benchmark scores it. Expected
+// failures (no path, lost grasp, arm stop) end an attempt with a status; devices gone throw.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/depth_frame.h"
+#include "common/rng.h"
+#include "hw/arm.h"
+#include "hw/gripper.h"
+#include "hw/rgbd_camera.h"
+#include "task/cell_description.h"
+#include "task/motion.h"
+#include "task/perception.h"
+#include "task/strategy_params.h"
+
+namespace kittwin::task {
+
+struct TaskHardware {
+  hw::Arm* arm = nullptr;
+  hw::Gripper* gripper = nullptr;
+  hw::RgbdCamera* camera = nullptr;
+  hw::Clock* clock = nullptr;
+};
+
+/// How an attempt ended, from the task's point of view.
+enum class AttemptStatus {
+  kPlaced,      // released over the hole (whether it went in is for the scorer)
+  kNoHole,      // matching gave this object no hole
+  kNotSeen,     // the close look did not find the object or the hole again
+  kPlanner,     // a plan failed (planner outcome in the report)
+  kGraspLost,   // the fingers closed on nothing
+  kArmStopped,  // the arm did not finish a motion
+};
+const char* ToString(AttemptStatus status);
+
+struct AttemptReport {
+  int order = 0;                 // position in the random order
+  int object = -1;               // index into TaskReport::objects (the overview)
+  Eigen::Vector2d object_centroid_W = Eigen::Vector2d::Zero();  // overview measurement
+  int hole = -1;                 // index into TaskReport::holes, -1 none
+  Eigen::Vector2d hole_centroid_W = Eigen::Vector2d::Zero();
+  AttemptStatus status = AttemptStatus::kPlaced;
+  PlanOutcome planner = PlanOutcome::kSolved;  // the failing plan's outcome, else kSolved
+  std::string stage;             // the step that ended it early, or "done"
+  std::string message;
+  int plans = 0, replans = 0;    // plans made; extra ones after a failed plan or check
+  int grasps = 0;                // closings of the gripper on this object
+  int corrections = 0;           // closed-loop re-placements
+  std::optional<Eigen::Vector2d> slip_measured_W;  // centroid shift of the last release, W xy
+  double place_rotation_rad = 0;  // ICP rotation applied
+  Eigen::Vector2d place_target_W = Eigen::Vector2d::Zero();  // where the tool released
+  double t_start_s = 0, t_end_s = 0;  // clock time
+};
+
+struct TaskReport {
+  std::vector<Blob> objects, holes;  // the overviews
+  std::vector<int> matches;          // hole per object
+  std::vector<int> order;            // objects in the order tried
+  std::vector<AttemptReport> attempts;
+};
+
+/// Moments the benchmark (or a viewer) may want to look at; the task does not depend on them.
+enum class TaskEvent {
+  kOverviewsDone,
+  kBeforeFirstGrasp,   // above the object, before the fingers first touch it
+  kFirstReleaseDone,   // released after a grasp, arm back at the look pose
+  kFinalGraspClosed,   // holding the part for the transfer
+  kReleased,           // released over the hole
+};
+
+class TaskObserver {
+ public:
+  virtual ~TaskObserver() = default;
+  virtual void OnFrame(const std::string& step, const PosedFrame& frame) {}
+  virtual void OnEvent(TaskEvent event, const AttemptReport& attempt) {}
+  /// After each attempt, before the next begins.
+  virtual void OnAttempt(const AttemptReport& attempt) {}
+};
+
+class KittingTask {
+ public:
+  /// Everything passed must outlive the task.
+  KittingTask(const CellDescription& cell, const StrategyParams& params, TaskHardware hw,
+              Perception& perception, Motion& motion);
+
+  /// The whole strategy once: overviews, matching, every object in a random order from `rng`.
+  TaskReport Run(Rng& rng, TaskObserver* observer = nullptr);
+
+ private:
+  struct Held;
+  enum class Move { kOk, kPlanner, kArm };
+  Move MoveFree(const Pose& X_WF, AttemptReport* a, const std::string& stage);
+  Move MoveLine(const Pose& X_WF, AttemptReport* a, const std::string& stage);
+  Move Execute(const MotionPlan& plan, AttemptReport* a, const std::string& stage);
+  PosedFrame Look(const std::string& step);
+  std::optional<Blob> Nearest(const std::vector<Blob>& blobs, const Eigen::Vector2d& p) const;
+  bool Close();
+  void Open();
+  double CurrentYaw();
+  void Attempt(int object, AttemptReport& a);
+  void SetObstacles(int skip_object);
+
+  const CellDescription& cell_;
+  StrategyParams p_;
+  TaskHardware hw_;
+  Perception& perception_;
+  Motion& motion_;
+  TaskObserver* observer_ = nullptr;
+  TaskReport report_;
+  std::vector<bool> placed_;
+  Rng planner_rng_{0};
+};
+
+}  // namespace kittwin::task

@@ -1,0 +1,66 @@
+#include "task/strategy_params.h"
+
+#include "common/error.h"
+
+namespace kittwin::task {
+
+namespace {
+// A free-text value (ParamSet has typed reads only: the value itself is the one allowed choice).
+std::string Text(const ParamSet& p, const std::string& key, const std::string& fallback) {
+  if (!p.Has(key)) return p.Choice(key, fallback, {fallback});
+  return p.Choice(key, fallback, {p.values().at(key)});
+}
+}  // namespace
+
+StrategyParams StrategyParams::FromParamSet(const std::string& strategy, const ParamSet& p) {
+  StrategyParams s;
+  if (strategy == "improved") {
+    s.global_matching = true;
+    s.robust_icp = true;
+    s.regrasp_until_settled = true;
+    s.max_grasps = 4;
+    s.check_trajectories = true;
+    s.max_replans = 4;
+    s.closed_loop_place = true;
+    s.max_place_corrections = 2;
+  } else if (strategy != "paper") {
+    throw InputError("option --strategy: value '" + strategy + "' must be paper or improved");
+  }
+  s.name = strategy;
+  s.global_matching = p.Bool("global_matching", s.global_matching);
+  s.robust_icp = p.Bool("robust_icp", s.robust_icp);
+  s.regrasp_until_settled = p.Bool("regrasp_until_settled", s.regrasp_until_settled);
+  s.regrasp_threshold_m = p.Double("regrasp_threshold_m", s.regrasp_threshold_m, 0.0, 0.05);
+  s.max_grasps = p.Int("max_grasps", s.max_grasps, 1, 10);
+  s.check_trajectories = p.Bool("check_trajectories", s.check_trajectories);
+  s.max_replans = p.Int("max_replans", s.max_replans, 0, 50);
+  s.closed_loop_place = p.Bool("closed_loop_place", s.closed_loop_place);
+  s.max_place_corrections = p.Int("max_place_corrections", s.max_place_corrections, 0, 10);
+  s.place_tolerance_m = p.Double("place_tolerance_m", s.place_tolerance_m, 0.0, 0.05);
+  s.place_angle_tolerance_rad =
+      p.Double("place_angle_tolerance_rad", s.place_angle_tolerance_rad, 0.0, 1.0);
+  s.close_look_height_m = p.Double("close_look_height_m", s.close_look_height_m, 0.2, 2.0);
+  s.overview_height_m = p.Double("overview_height_m", s.overview_height_m, 0.2, 3.0);
+  s.transit_height_m = p.Double("transit_height_m", s.transit_height_m, 0.05, 1.5);
+  s.approach_height_m = p.Double("approach_height_m", s.approach_height_m, 0.005, 0.5);
+  s.grasp_depth_m = p.Double("grasp_depth_m", s.grasp_depth_m, 0.0, 0.2);
+  s.release_gap_m = p.Double("release_gap_m", s.release_gap_m, -0.05, 0.1);
+  s.search_radius_m = p.Double("search_radius_m", s.search_radius_m, 0.001, 0.5);
+  s.parts_view = Text(p, "parts_view", s.parts_view);
+  s.box_view = Text(p, "box_view", s.box_view);
+  s.gripper_mode = p.Choice("gripper_mode", s.gripper_mode, {"basic", "pinch", "wide"});
+  s.grip_speed = p.Int("grip_speed", s.grip_speed, 0, 255);
+  s.grip_force = p.Int("grip_force", s.grip_force, 0, 255);
+  s.open_position = p.Int("open_position", s.open_position, 0, 255);
+  s.close_position = p.Int("close_position", s.close_position, 0, 255);
+  s.settle_s = p.Double("settle_s", s.settle_s, 0.0, 10.0);
+  s.closing_axis = p.Choice("closing_axis", s.closing_axis, {"x", "y"});
+  if (!s.regrasp_until_settled && p.Has("max_grasps") && s.max_grasps != 2) {
+    // Without the improvement the paper's two grasps are the rule: max_grasps only bounds the loop.
+    throw InputError(p.context() + ": key 'max_grasps' needs regrasp_until_settled: true");
+  }
+  p.RejectUnknown();
+  return s;
+}
+
+}  // namespace kittwin::task

@@ -1,0 +1,48 @@
+// The kitting strategy's switches and settings (the scene's `strategy:` section, keys as the
+// field names). `paper` is the published strategy; `improved` turns on every improvement, and
+// each one can be switched alone in the scene or with --set strategy.<key>=<value>.
+// FromParamSet throws InputError naming the key for a bad value or an unknown key.
+#pragma once
+
+#include <string>
+
+#include "common/params.h"
+
+namespace kittwin::task {
+
+struct StrategyParams {
+  std::string name = "paper";
+  // --- the improvements (paper: all off) ---
+  bool global_matching = false;      // Hungarian assignment instead of greedy
+  bool robust_icp = false;           // ICP with a sweep of starts instead of none
+  bool regrasp_until_settled = false;  // grasp again until the measured shift < threshold
+  double regrasp_threshold_m = 0.0015;
+  int max_grasps = 2;                // grasps before the final one counts (paper: exactly 2)
+  bool check_trajectories = false;   // re-check every plan, re-plan with new seeds on failure
+  int max_replans = 0;
+  bool closed_loop_place = false;    // look at the placed part and correct it
+  int max_place_corrections = 0;
+  double place_tolerance_m = 0.0012;       // closed loop: centroid offset that triggers a correction
+  double place_angle_tolerance_rad = 0.03;  // closed loop: rotation that triggers a correction
+  // --- geometry of the moves ---
+  double close_look_height_m = 0.66;  // camera above the table top for close looks
+  double overview_height_m = 0.95;    // camera above the table top when no view is named
+  double transit_height_m = 0.30;     // tool point above the table top between stations
+  double approach_height_m = 0.06;    // tool point above an object's top before descending
+  double grasp_depth_m = 0.012;       // tool point below the object's top when grasping
+  double release_gap_m = 0.003;       // part bottom above the box top when released
+  double search_radius_m = 0.04;      // a close look accepts the blob nearest the expected point
+  std::string parts_view = "parts_overview";
+  std::string box_view = "box_overview";
+  // --- gripper ---
+  std::string gripper_mode = "basic";  // basic | pinch | wide
+  int grip_speed = 128, grip_force = 60, open_position = 0, close_position = 255;
+  double settle_s = 0.3;             // wait after the fingers stop
+  std::string closing_axis = "x";    // flange axis along which the fingers close (x: finger A)
+
+  /// Defaults of `strategy` ("paper" or "improved"; InputError otherwise) overridden by the
+  /// section's keys, then RejectUnknown().
+  static StrategyParams FromParamSet(const std::string& strategy, const ParamSet& section);
+};
+
+}  // namespace kittwin::task

@@ -1,0 +1,200 @@
+// The kitting strategy against the fake cell of mock_cell.h: every object ends in its matched
+// pocket, the measured shift is carried with the tool's turn, the improved strategy re-grasps
+// until settled, re-plans, and corrects a bad release, and failures end one attempt only.
+#include "task/kitting_task.h"
+
+#include <gtest/gtest.h>
+
+#include "mock_cell.h"
+
+namespace kittwin::task {
+namespace {
+
+using testing::FakeWorld;
+
+struct Fixture {
+  FakeWorld world;
+  testing::PoseRegistry registry;
+  CellDescription cell;
+  std::unique_ptr<testing::MockArm> arm;
+  testing::MockGripper gripper{world};
+  testing::MockCamera camera;
+  testing::MockClock clock;
+  testing::MockPerception perception{world};
+  testing::MockMotion motion{registry};
+
+  Fixture() {
+    cell.parts_area = {{0.4, 0.2}, {0.8, 0.6}};
+    cell.box_area = {{0.4, -0.6}, {0.8, -0.2}};
+    cell.X_FC.translation() = Eigen::Vector3d(0, 0.095, 0.035);
+    cell.X_FT.translation() = Eigen::Vector3d(0, 0, 0.1575);
+    // Three parts of different sizes, and their pockets (grown by 2.25 mm a side) rotated.
+    const std::vector<Eigen::Vector2d> sizes = {{0.06, 0.03}, {0.08, 0.025}, {0.045, 0.04}};
+    for (int i = 0; i < 3; ++i) {
+      FakeWorld::Obj o;
+      o.xy = {0.5 + 0.1 * i, 0.3 + 0.08 * (i % 2)};
+      o.yaw = 0.4 * i - 0.3;
+      o.size = sizes[i];
+      world.objects.push_back(o);
+      FakeWorld::Pocket p;
+      p.xy = {0.5 + 0.1 * i, -0.4};
+      p.yaw = 1.2 - 0.5 * i;
+      p.size = sizes[i] + Eigen::Vector2d(0.0045, 0.0045);
+      p.part = i;
+      world.pockets.push_back(p);
+    }
+    arm = std::make_unique<testing::MockArm>(world, registry, cell.X_FT);
+  }
+  TaskHardware Hw() { return {arm.get(), &gripper, &camera, &clock}; }
+  TaskReport Run(const std::string& strategy, uint64_t seed = 1, const ParamSet& extra = {}) {
+    const StrategyParams p = StrategyParams::FromParamSet(strategy, extra);
+    KittingTask task(cell, p, Hw(), perception, motion);
+    Rng rng(seed);
+    return task.Run(rng);
+  }
+};
+
+TEST(KittingTask, PaperStrategyPlacesEveryObjectInItsPocket) {
+  Fixture f;
+  const TaskReport r = f.Run("paper");
+  ASSERT_EQ(r.objects.size(), 3u);
+  ASSERT_EQ(r.holes.size(), 3u);
+  ASSERT_EQ(r.attempts.size(), 3u);
+  EXPECT_EQ(f.perception.last_global, false);
+  EXPECT_EQ(f.perception.last_robust, false);
+  for (const AttemptReport& a : r.attempts) {
+    EXPECT_EQ(a.status, AttemptStatus::kPlaced) << a.stage << " " << a.message;
+    EXPECT_EQ(a.grasps, 2);  // the paper's two grasps
+    ASSERT_TRUE(a.slip_measured_W.has_value());
+    EXPECT_LT(a.slip_measured_W->norm(), 1e-9);
+  }
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_LT(f.world.PositionError(i, i), 1e-6) << i;
+    EXPECT_LT(std::abs(f.world.AngleError(i, i)), 1e-6) << i;
+    EXPECT_LT(f.world.objects[i].z, f.world.box_top_z);  // seated
+  }
+  EXPECT_EQ(f.camera.captures, 2 + 3 * 3);  // overviews; per part: look, look again, hole
+}
+
+TEST(KittingTask, TheMeasuredShiftIsCarriedWithTheToolsTurn) {
+  Fixture f;
+  // The first grasp pushes each part 3 mm; the second grasp holds it where it lies.
+  for (int i = 0; i < 3; ++i) f.world.slip_at_closing[{i, 1}] = Eigen::Vector2d(0.003, -0.001);
+  const TaskReport r = f.Run("paper");
+  for (const AttemptReport& a : r.attempts) {
+    ASSERT_EQ(a.status, AttemptStatus::kPlaced);
+    ASSERT_TRUE(a.slip_measured_W.has_value());
+    EXPECT_NEAR(a.slip_measured_W->x(), 0.003, 1e-9);
+    EXPECT_NEAR(a.slip_measured_W->y(), -0.001, 1e-9);
+    EXPECT_GT(std::abs(a.place_rotation_rad), 0.1);  // the tool turned between grasp and place
+  }
+  // Without carrying the shift through the turn the parts would be ~3 mm off.
+  for (int i = 0; i < 3; ++i) EXPECT_LT(f.world.PositionError(i, i), 1e-6) << i;
+}
+
+TEST(KittingTask, ImprovedStrategyGraspsAgainUntilThePartStopsMoving) {
+  Fixture f;
+  for (int i = 0; i < 3; ++i) {
+    f.world.slip_at_closing[{i, 1}] = Eigen::Vector2d(0.003, 0.0);
+    f.world.slip_at_closing[{i, 2}] = Eigen::Vector2d(0.0, 0.002);
+  }
+  const TaskReport r = f.Run("improved");
+  EXPECT_EQ(f.perception.last_global, true);
+  EXPECT_EQ(f.perception.last_robust, true);
+  for (const AttemptReport& a : r.attempts) {
+    ASSERT_EQ(a.status, AttemptStatus::kPlaced) << a.stage;
+    EXPECT_EQ(a.grasps, 4);  // moved, moved, settled, final
+    EXPECT_LT(a.slip_measured_W->norm(), 1e-9);
+  }
+  for (int i = 0; i < 3; ++i) EXPECT_LT(f.world.PositionError(i, i), 1e-6);
+}
+
+TEST(KittingTask, APlannerFailureEndsOneAttemptOnlyAndReplanningRecovers) {
+  {
+    Fixture f;
+    f.motion.fail_plan_calls = {5};  // a free move during the first attempt
+    const TaskReport r = f.Run("paper");
+    int planner = 0, placed = 0;
+    for (const AttemptReport& a : r.attempts) {
+      planner += a.status == AttemptStatus::kPlanner;
+      placed += a.status == AttemptStatus::kPlaced;
+      if (a.status == AttemptStatus::kPlanner) {
+        EXPECT_EQ(a.planner, PlanOutcome::kNoPath);
+        EXPECT_EQ(a.message, "scripted failure");
+      }
+    }
+    EXPECT_EQ(planner, 1);
+    EXPECT_EQ(placed, 2);
+  }
+  {
+    Fixture f;
+    f.motion.fail_plan_calls = {5};
+    f.motion.fail_check_calls = {7};  // a later free move's re-check
+    const TaskReport r = f.Run("improved");
+    int replans = 0;
+    for (const AttemptReport& a : r.attempts) {
+      EXPECT_EQ(a.status, AttemptStatus::kPlaced) << a.stage;
+      replans += a.replans;
+    }
+    EXPECT_EQ(replans, 2);
+    EXPECT_GT(f.motion.check_calls, 0);
+  }
+}
+
+TEST(KittingTask, ALostGraspIsReported) {
+  Fixture f;
+  f.world.never_grasp = {1};
+  const TaskReport r = f.Run("paper");
+  for (const AttemptReport& a : r.attempts) {
+    if (a.object == 1) {
+      EXPECT_EQ(a.status, AttemptStatus::kGraspLost);
+    } else {
+      EXPECT_EQ(a.status, AttemptStatus::kPlaced);
+    }
+  }
+}
+
+TEST(KittingTask, ClosedLoopCorrectsABadRelease) {
+  for (const std::string strategy : {"paper", "improved"}) {
+    Fixture f;
+    f.world.release_error[{0, 1}] = Eigen::Vector2d(0.0025, 0.0);
+    const TaskReport r = f.Run(strategy);
+    const AttemptReport* a0 = nullptr;
+    for (const auto& a : r.attempts) {
+      if (a.object == 0) a0 = &a;
+    }
+    ASSERT_NE(a0, nullptr);
+    if (strategy == "paper") {
+      EXPECT_EQ(a0->corrections, 0);
+      EXPECT_NEAR(f.world.PositionError(0, 0), 0.0025, 1e-9);
+    } else {
+      EXPECT_EQ(a0->corrections, 1);
+      EXPECT_LT(f.world.PositionError(0, 0), 1e-6);
+      EXPECT_LT(f.world.objects[0].z, f.world.box_top_z);
+    }
+  }
+}
+
+TEST(KittingTask, TheOrderComesFromTheRngAlone) {
+  std::vector<std::vector<int>> orders;
+  for (uint64_t seed : {1, 1, 2, 3, 4}) {
+    Fixture f;
+    orders.push_back(f.Run("paper", seed).order);
+  }
+  EXPECT_EQ(orders[0], orders[1]);
+  bool differs = false;
+  for (size_t k = 2; k < orders.size(); ++k) differs |= orders[k] != orders[0];
+  EXPECT_TRUE(differs);
+}
+
+TEST(KittingTask, AnObjectWithoutAHoleIsSkipped) {
+  Fixture f;
+  f.world.pockets.pop_back();
+  const TaskReport r = f.Run("paper");
+  int no_hole = 0;
+  for (const auto& a : r.attempts) no_hole += a.status == AttemptStatus::kNoHole;
+  EXPECT_EQ(no_hole, 1);
+}
+
+}  // namespace
+}  // namespace kittwin::task

@@ -1,0 +1,64 @@
+#include "task/strategy_params.h"
+
+#include <gtest/gtest.h>
+
+#include "common/error.h"
+
+namespace kittwin::task {
+namespace {
+
+TEST(StrategyParams, PaperHasEveryImprovementOff) {
+  const StrategyParams p = StrategyParams::FromParamSet("paper", ParamSet("s"));
+  EXPECT_EQ(p.name, "paper");
+  EXPECT_FALSE(p.global_matching);
+  EXPECT_FALSE(p.robust_icp);
+  EXPECT_FALSE(p.regrasp_until_settled);
+  EXPECT_FALSE(p.check_trajectories);
+  EXPECT_FALSE(p.closed_loop_place);
+  EXPECT_EQ(p.max_grasps, 2);
+  EXPECT_EQ(p.max_replans, 0);
+}
+
+TEST(StrategyParams, ImprovedHasEveryImprovementOnAndEachSwitchesAlone) {
+  StrategyParams p = StrategyParams::FromParamSet("improved", ParamSet("s"));
+  EXPECT_TRUE(p.global_matching && p.robust_icp && p.regrasp_until_settled &&
+              p.check_trajectories && p.closed_loop_place);
+  ParamSet only_icp("scene.yaml: strategy");
+  only_icp.Set("robust_icp", "true");
+  p = StrategyParams::FromParamSet("paper", only_icp);
+  EXPECT_TRUE(p.robust_icp);
+  EXPECT_FALSE(p.global_matching);
+  ParamSet no_loop("s");
+  no_loop.Set("closed_loop_place", "false");
+  no_loop.Set("close_look_height_m", "0.7");
+  p = StrategyParams::FromParamSet("improved", no_loop);
+  EXPECT_FALSE(p.closed_loop_place);
+  EXPECT_DOUBLE_EQ(p.close_look_height_m, 0.7);
+  ParamSet view("s");
+  view.Set("parts_view", "parts_top");
+  EXPECT_EQ(StrategyParams::FromParamSet("paper", view).parts_view, "parts_top");
+}
+
+TEST(StrategyParams, BadInputNamesTheKey) {
+  ParamSet typo("scene.yaml: strategy");
+  typo.Set("robust_icq", "true");
+  try {
+    StrategyParams::FromParamSet("paper", typo);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("robust_icq"), std::string::npos);
+  }
+  ParamSet range("s");
+  range.Set("grip_force", "300");
+  EXPECT_THROW(StrategyParams::FromParamSet("paper", range), InputError);
+  ParamSet mode("s");
+  mode.Set("gripper_mode", "scissors");
+  EXPECT_THROW(StrategyParams::FromParamSet("paper", mode), InputError);
+  EXPECT_THROW(StrategyParams::FromParamSet("clever", ParamSet("s")), InputError);
+  ParamSet grasps("s");
+  grasps.Set("max_grasps", "3");
+  EXPECT_THROW(StrategyParams::FromParamSet("paper", grasps), InputError);
+}
+
+}  // namespace
+}  // namespace kittwin::task
