@@ -35,28 +35,54 @@ struct CollisionScene::Impl {
     Pose X_LS = Pose::Identity();       // single-shape links: the shape in the link frame
     std::vector<std::unique_ptr<btCollisionShape>> shapes;  // owned; back() is the root shape
     std::unique_ptr<btCollisionObject> co;
+    btVector3 aabb_min, aabb_max;  // in W, refreshed when posed
   };
 
-  struct Filter : public btOverlapFilterCallback {
-    Impl* impl = nullptr;
-    bool needBroadphaseCollision(btBroadphaseProxy* a, btBroadphaseProxy* b) const override {
-      const auto* oa = static_cast<const btCollisionObject*>(a->m_clientObject);
-      const auto* ob = static_cast<const btCollisionObject*>(b->m_clientObject);
-      return impl->Checked(oa->getUserIndex(), ob->getUserIndex());
+  // A checked pair and its narrowphase algorithm (created on first AABB overlap, kept).
+  struct Pair {
+    int a = -1, b = -1;
+    btCollisionAlgorithm* algo = nullptr;
+  };
+
+  // Records whether any contact point penetrates; adds nothing to the manifolds, so no stale
+  // points survive from one configuration to the next.
+  struct PenetrationResult : public btManifoldResult {
+    PenetrationResult(const btCollisionObjectWrapper* a, const btCollisionObjectWrapper* b)
+        : btManifoldResult(a, b) {}
+    void addContactPoint(const btVector3&, const btVector3&, btScalar depth) override {
+      if (depth < 0) hit = true;
     }
+    bool hit = false;
   };
 
   Impl(const robot::RobotModel& arm_model, const robot::RobotModel* gripper_model)
-      : dispatcher(&config), world(&dispatcher, &broadphase, &config), arm(arm_model) {
+      : dispatcher(&config), arm(arm_model) {
     if (gripper_model) gripper.emplace(*gripper_model);
-    filter.impl = this;
-    world.getPairCache()->setOverlapFilterCallback(&filter);
-    world.setForceUpdateAllAabbs(false);
   }
 
-  ~Impl() {
-    for (auto& o : objects)
-      if (o) world.removeCollisionObject(o->co.get());
+  ~Impl() { FreePairs(); }
+
+  void FreePairs() {
+    for (Pair& p : pairs) {
+      if (!p.algo) continue;
+      p.algo->~btCollisionAlgorithm();
+      dispatcher.freeCollisionAlgorithm(p.algo);
+    }
+    pairs.clear();
+  }
+
+  // Checked pairs, movable-vs-static first (the likeliest hits when planning near the table).
+  void RebuildPairs() {
+    FreePairs();
+    const int n = static_cast<int>(objects.size());
+    for (int pass = 0; pass < 2; ++pass)
+      for (int i = 0; i < n; ++i)
+        for (int j = i + 1; j < n; ++j) {
+          if (!Checked(i, j)) continue;
+          const bool has_static =
+              objects[i]->kind == Kind::kStatic || objects[j]->kind == Kind::kStatic;
+          if (has_static == (pass == 0)) pairs.push_back({i, j, nullptr});
+        }
   }
 
   bool Checked(int a, int b) const {
@@ -81,7 +107,7 @@ struct CollisionScene::Impl {
       if (ia >= 0 && ib >= 0) allowed_ids.insert(ia < ib ? std::make_pair(ia, ib)
                                                          : std::make_pair(ib, ia));
     }
-    // Pairs cached by the broadphase under the old rules are filtered again in Detect().
+    RebuildPairs();
   }
 
   int Add(std::unique_ptr<Object> o, const Pose& X_WO) {
@@ -92,25 +118,23 @@ struct CollisionScene::Impl {
     o->co->setWorldTransform(ToBt(X_WO));
     o->co->setCollisionFlags(o->kind == Kind::kStatic ? btCollisionObject::CF_STATIC_OBJECT
                                                       : btCollisionObject::CF_KINEMATIC_OBJECT);
-    o->co->setActivationState(DISABLE_DEACTIVATION);
-    world.addCollisionObject(o->co.get());
+    o->co->getCollisionShape()->getAabb(o->co->getWorldTransform(), o->aabb_min, o->aabb_max);
     objects.push_back(std::move(o));
     RebuildAllowedIds();
     return id;
   }
 
   void RemoveId(int id) {
-    world.removeCollisionObject(objects[id]->co.get());
+    FreePairs();
     objects[id].reset();
     RebuildAllowedIds();
   }
 
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher;
-  btDbvtBroadphase broadphase;
-  btCollisionWorld world;
-  Filter filter;
+  btDispatcherInfo dispatch_info;
   std::vector<std::unique_ptr<Object>> objects;
+  std::vector<Pair> pairs;
   std::set<std::pair<std::string, std::string>> allowed_names;
   std::set<std::pair<int, int>> allowed_ids;
   robot::KinematicTree arm;
@@ -330,32 +354,35 @@ void CollisionScene::PoseArm(const robot::JointVector& q) {
   m.link_poses = m.arm.LinkPoses(q, options_.X_WR);
   for (auto& o : m.objects) {
     if (!o) continue;
+    if (o->kind == Impl::Kind::kStatic) continue;
     if (o->kind == Impl::Kind::kLink) {
       o->co->setWorldTransform(ToBt(m.link_poses[o->link] * o->X_LS));
-    } else if (o->kind == Impl::Kind::kGripper || o->kind == Impl::Kind::kHeld) {
+    } else {  // gripper, held object: on the flange
       o->co->setWorldTransform(ToBt(m.link_poses[m.flange_link]));
     }
+    o->co->getCollisionShape()->getAabb(o->co->getWorldTransform(), o->aabb_min, o->aabb_max);
   }
 }
 
-bool CollisionScene::Detect(std::vector<std::pair<std::string, std::string>>* pairs) {
+bool CollisionScene::Detect(std::vector<std::pair<std::string, std::string>>* out) {
   Impl& m = *impl_;
-  // Fresh contacts only: persistent manifolds would carry points of the previous state.
-  for (int i = 0; i < m.dispatcher.getNumManifolds(); ++i)
-    m.dispatcher.getManifoldByIndexInternal(i)->clearManifold();
-  m.world.performDiscreteCollisionDetection();
   bool hit = false;
-  for (int i = 0; i < m.dispatcher.getNumManifolds(); ++i) {
-    const btPersistentManifold* man = m.dispatcher.getManifoldByIndexInternal(i);
-    const int a = man->getBody0()->getUserIndex(), b = man->getBody1()->getUserIndex();
-    if (!m.Checked(a, b)) continue;
-    for (int k = 0; k < man->getNumContacts(); ++k) {
-      if (man->getContactPoint(k).getDistance() < 0.0) {
-        hit = true;
-        if (!pairs) return true;
-        pairs->emplace_back(m.objects[a]->name, m.objects[b]->name);
-        break;
-      }
+  for (Impl::Pair& p : m.pairs) {
+    const Impl::Object& a = *m.objects[p.a];
+    const Impl::Object& b = *m.objects[p.b];
+    if (!TestAabbAgainstAabb2(a.aabb_min, a.aabb_max, b.aabb_min, b.aabb_max)) continue;
+    const btCollisionObjectWrapper wa(nullptr, a.co->getCollisionShape(), a.co.get(),
+                                      a.co->getWorldTransform(), -1, -1);
+    const btCollisionObjectWrapper wb(nullptr, b.co->getCollisionShape(), b.co.get(),
+                                      b.co->getWorldTransform(), -1, -1);
+    if (!p.algo) p.algo = m.dispatcher.findAlgorithm(&wa, &wb, nullptr, BT_CONTACT_POINT_ALGORITHMS);
+    if (!p.algo) continue;
+    Impl::PenetrationResult result(&wa, &wb);
+    p.algo->processCollision(&wa, &wb, m.dispatch_info, &result);
+    if (result.hit) {
+      hit = true;
+      if (!out) return true;
+      out->emplace_back(a.name, b.name);
     }
   }
   return hit;

@@ -37,6 +37,8 @@ namespace og = ompl::geometric;
 using robot::JointVector;
 
 constexpr double kPi = 3.141592653589793;
+// Absolute allowance of the long-path check: short moves may detour this much (rad).
+constexpr double kLengthAllowanceRad = 1.0;
 const std::vector<std::string> kPlanners = {"RRTConnect", "RRT",  "KPIECE1", "BKPIECE1",
                                             "LBKPIECE1",  "SBL",  "EST",     "PRM"};
 
@@ -316,7 +318,7 @@ PlanResult Planner::PlanToGoals(const JointVector& start, const std::vector<Join
     candidate.front() = start;  // exact ends (OMPL copies them; keep bit-exact inputs)
     if (params_.max_path_length_factor > 0.0) {
       const double straight = (candidate.back() - start).norm();
-      const double limit = params_.max_path_length_factor * straight + 0.5;
+      const double limit = params_.max_path_length_factor * straight + kLengthAllowanceRad;
       const double len = PathLength(candidate);
       if (len > limit) {
         ++r.rejected_long;

@@ -31,7 +31,7 @@ struct PlannerParams {
   int simplify_max_checks = 20000;     // validity checks the simplifier may spend
   double range_rad = 0.0;              // planner step (0 = OMPL's default)
   double resolution_rad = 0.02;        // motion check step during planning (L2 in joint space)
-  double max_path_length_factor = 3.0; // 0 = off; else reject length > factor * straight + 0.5 rad
+  double max_path_length_factor = 3.0; // 0 = off; else reject length > factor * straight + 1 rad
   int retries = 3;                     // extra attempts (new seeds) after a failed/rejected one
   double bounds_window_rad = 3.141592653589793;  // search within [min(s,g)-w, max(s,g)+w] of limits
   int ik_goals = 1;                    // PlanToPose: how many valid IK solutions (nearest first)

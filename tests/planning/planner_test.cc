@@ -120,14 +120,15 @@ TEST(PlannerTest, SameSeedSamePathBitForBit) {
   }
 }
 
-TEST(PlannerTest, TinyBudgetFailsAsNoPathAndReportsRetries) {
+TEST(PlannerTest, ExhaustedBudgetIsNoPathAndReportsRetries) {
   TestCell cell;
   auto scene = cell.MakeScene();
   AddWall(scene.get());
   const auto a = cell.kin.InverseNearest(cell.Flange(cell.ToolDown(0.65, -0.3, 0.3, 0)), cell.home);
   const auto b = cell.kin.InverseNearest(cell.Flange(cell.ToolDown(0.65, 0.3, 0.3, 0)), cell.home);
   PlannerParams p;
-  p.max_checks = 100;
+  p.max_checks = 2000;
+  p.bounds_window_rad = 0.1;  // the search box is too small to get over the wall
   p.retries = 2;
   Planner planner(scene.get(), p);
   const PlanResult r = planner.Plan(*a, *b, 3);
@@ -145,7 +146,7 @@ TEST(PlannerTest, AbsurdlyLongPathsAreRejected) {
   const auto a = cell.kin.InverseNearest(cell.Flange(cell.ToolDown(0.65, -0.3, 0.3, 0)), cell.home);
   const auto b = cell.kin.InverseNearest(cell.Flange(cell.ToolDown(0.65, 0.3, 0.3, 0)), cell.home);
   PlannerParams p;
-  p.max_path_length_factor = 1e-6;  // every detour is "absurd": 0.5 rad allowance only
+  p.max_path_length_factor = 1e-6;  // every detour is "absurd": 1 rad allowance only
   p.retries = 2;
   Planner planner(scene.get(), p);
   const PlanResult r = planner.Plan(*a, *b, 3);
