@@ -137,6 +137,14 @@ std::vector<Candidate> ContourFinder::Find(const cv::Mat1b& edges, const cv::Mat
         }
       }
       cv::morphologyEx(feature, feature, cv::MORPH_OPEN, k3);
+      if (view == ViewKind::kObjects) {
+        // Pixels without data (dropouts, shadows) at the rim were filled with the far side's
+        // depth: let a closing decide them, so a dropout does not bite a notch in the outline.
+        cv::Mat1b closed, unknown = keep(roi) == 0;
+        cv::morphologyEx(feature, closed, cv::MORPH_CLOSE,
+                         cv::getStructuringElement(cv::MORPH_ELLIPSE, {7, 7}));
+        feature |= closed & unknown;
+      }
       std::vector<std::vector<cv::Point>> fc;
       cv::findContours(feature, fc, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE, roi.tl());
       double best = 0;

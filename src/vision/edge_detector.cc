@@ -15,7 +15,7 @@ EdgeDetector::Params EdgeDetector::Params::Read(const ParamSet& s) {
   }
   p.median_px = s.Int("median_px", p.median_px, 1, 5);
   if (p.median_px % 2 == 0) throw InputError(s.context() + ": key 'median_px' must be 1, 3 or 5");
-  p.fill_iterations = s.Int("fill_iterations", p.fill_iterations, 0, 20);
+  p.fill_px = s.Int("fill_px", p.fill_px, 0, 50);
   p.clean_kernel_px = s.Int("clean_kernel_px", p.clean_kernel_px, 1, 15);
   if (p.clean_kernel_px % 2 == 0) {
     throw InputError(s.context() + ": key 'clean_kernel_px' must be odd");
@@ -30,15 +30,13 @@ EdgeDetector::Result EdgeDetector::Apply(
     const std::function<cv::Mat1b(const cv::Mat1w&)>& keep_of_filled) const {
   KITTWIN_DEMAND(depth_mm.type() == CV_16UC1 && keep_raw.size() == depth_mm.size());
   Result r;
-  // Fill no-data pixels with the largest (farthest) neighbouring depth.
+  // Fill no-data pixels with the largest (farthest) depth within fill_px.
   cv::Mat1w d = depth_mm.clone();
-  const cv::Mat k3 = cv::getStructuringElement(cv::MORPH_RECT, {3, 3});
-  cv::Mat1w grown;
-  for (int i = 0; i < p_.fill_iterations; ++i) {
-    cv::dilate(d, grown, k3);
-    const cv::Mat hole = (d == 0);
-    if (cv::countNonZero(hole) == 0) break;
-    grown.copyTo(d, hole);
+  if (p_.fill_px > 0) {
+    cv::Mat1w grown;
+    cv::dilate(d, grown,
+               cv::getStructuringElement(cv::MORPH_RECT, {2 * p_.fill_px + 1, 2 * p_.fill_px + 1}));
+    grown.copyTo(d, d == 0);
   }
   if (p_.median_px > 1) cv::medianBlur(d, d, p_.median_px);
   r.depth_filled = d;

@@ -1,7 +1,8 @@
 // Stage 2: Canny edges on the depth image and dilation-erosion cleaning. Canny runs on the
 // Sobel gradient of depth in millimetres (no 8-bit rescaling, so thresholds are depth steps in
-// mm per pixel, independent of range). No-data pixels are first filled with the farthest
-// neighbouring depth (shadows lie on the far side of a step), then a median filter smooths noise.
+// mm per pixel, independent of range). No-data pixels are first filled with the farthest depth
+// within fill_px (projector shadows lie on the far side of a step: filling them from the near
+// side would grow the part), then a median filter smooths noise.
 // Only edges at points that survived the range filter are kept.
 #pragma once
 
@@ -15,14 +16,14 @@ namespace kittwin::vision {
 class EdgeDetector {
  public:
   struct Params {
-    double canny_low_mm = 5.0;    // hysteresis low threshold: depth step per pixel, mm
-    double canny_high_mm = 10.0;  // high threshold, mm
+    double canny_low_mm = 4.0;    // hysteresis low threshold: depth step per pixel, mm
+    double canny_high_mm = 8.0;   // high threshold, mm
     int median_px = 5;            // median filter aperture before the gradient: 1 (off), 3, 5
-    int fill_iterations = 3;      // no-data filling passes (each fills 1 px)
-    int clean_kernel_px = 3;      // dilation-erosion kernel size (odd); 1 = no cleaning
+    int fill_px = 6;              // no-data pixels take the farthest depth within this radius
+    int clean_kernel_px = 5;      // dilation-erosion kernel size (odd); 1 = no cleaning
     int clean_iterations = 1;
     int keep_margin_px = 2;       // an edge within this many px of a kept point is kept
-    /// Declared keys: canny_low_mm, canny_high_mm, median_px, fill_iterations,
+    /// Declared keys: canny_low_mm, canny_high_mm, median_px, fill_px,
     /// clean_kernel_px, clean_iterations, keep_margin_px.
     static Params Read(const ParamSet& p);
   };

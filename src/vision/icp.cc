@@ -156,7 +156,46 @@ Icp::Params Icp::Params::Read(const ParamSet& s) {
   p.sweep_steps = s.Int("icp_sweep_steps", p.sweep_steps, 4, 3600);
   p.robust_starts = s.Int("icp_robust_starts", p.robust_starts, 1, 100);
   p.symmetric_tol_m = s.Double("icp_symmetric_tol_m", p.symmetric_tol_m, 0.0, 0.1);
+  p.grow_m = s.Double("icp_grow_m", p.grow_m, 0.0, 0.05);
   return p;
+}
+
+std::vector<Eigen::Vector2d> GrowOutline(const std::vector<Eigen::Vector2d>& poly, double delta,
+                                         double cell) {
+  if (poly.size() < 3 || delta <= 0) return poly;
+  Eigen::Vector2d lo = poly[0], hi = poly[0];
+  for (const auto& p : poly) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const double margin = delta + 4 * cell;
+  const Eigen::Vector2d origin = lo - Eigen::Vector2d::Constant(margin);
+  const int cols = static_cast<int>((hi.x() - lo.x() + 2 * margin) / cell) + 2;
+  const int rows = static_cast<int>((hi.y() - lo.y() + 2 * margin) / cell) + 2;
+  if (static_cast<double>(cols) * rows > 4e6) return poly;  // absurd sizes: leave as is
+  std::vector<cv::Point> px;
+  px.reserve(poly.size());
+  for (const auto& p : poly) {
+    px.emplace_back(cvRound((p.x() - origin.x()) / cell), cvRound((p.y() - origin.y()) / cell));
+  }
+  cv::Mat1b outside(rows, cols, uint8_t{255});
+  cv::fillPoly(outside, std::vector<std::vector<cv::Point>>{px}, cv::Scalar(0));
+  cv::Mat1f dist;
+  cv::distanceTransform(outside, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  const cv::Mat1b grown = dist <= static_cast<float>(delta / cell);
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(grown, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  size_t best = 0;
+  for (size_t i = 1; i < contours.size(); ++i)
+    if (contours[i].size() > contours[best].size()) best = i;
+  if (contours.empty()) return poly;
+  std::vector<Eigen::Vector2d> out;
+  out.reserve(contours[best].size());
+  // The traced pixels' centres lie half a cell inside the grown region's border.
+  for (const auto& c : contours[best]) {
+    out.emplace_back(origin.x() + c.x * cell, origin.y() + c.y * cell);
+  }
+  return out;
 }
 
 std::vector<Eigen::Vector2d> ResampleClosed(const std::vector<Eigen::Vector2d>& poly, double step) {
@@ -185,7 +224,8 @@ IcpResult Icp::Align(const std::vector<Eigen::Vector2d>& object_W,
     res.rms_m = std::numeric_limits<double>::infinity();
     return res;
   }
-  auto src = ResampleClosed(object_W, p_.sample_step_m);
+  auto src = ResampleClosed(
+      mode == IcpMode::kRobust ? GrowOutline(object_W, p_.grow_m) : object_W, p_.sample_step_m);
   auto tgt = ResampleClosed(hole_W, p_.sample_step_m);
   const Eigen::Vector2d cs = Mean(src), ct = Mean(tgt);
   for (auto& p : src) p -= cs;

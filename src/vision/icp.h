@@ -4,8 +4,10 @@
 // sample_step_m along the outline and centred on their centroids (each was seen from a view
 // centred above it, as in the paper); point-to-point ICP with a 2D Kabsch (SVD) step.
 //   paper:  one start at angle 0, so it can lock into a local minimum;
-//   robust: a sweep of the fit error over angle, ICP from the best minima and from the PCA axes,
-//           keeping the lowest error (ties: the smallest rotation).
+//   robust: the object's outline is first grown by grow_m (the clearance per side the box gives,
+//           so it has the hole's shape rather than a smaller one), then a sweep of the fit error
+//           over angle, ICP from the best minima and from the PCA axes, keeping the lowest error
+//           (ties: the smallest rotation).
 // Both modes flag an outline whose fit error is flat in angle (spread below symmetric_tol_m) as
 // symmetric and return angle 0: a round part must not make the arm spin.
 #pragma once
@@ -40,9 +42,10 @@ class Icp {
     double sample_step_m = 0.001;
     int sweep_steps = 72;          // angles tried by the robust sweep and the symmetry test
     int robust_starts = 4;         // sweep minima refined by robust mode
-    double symmetric_tol_m = 0.0006;
+    double symmetric_tol_m = 0.0003;
+    double grow_m = 0.00225;       // robust mode: the object's outline grown by this first
     /// Declared keys: icp_max_iterations, icp_tolerance_rad, icp_sample_step_m,
-    /// icp_sweep_steps, icp_robust_starts, icp_symmetric_tol_m.
+    /// icp_sweep_steps, icp_robust_starts, icp_symmetric_tol_m, icp_grow_m.
     static Params Read(const ParamSet& p);
   };
 
@@ -55,6 +58,10 @@ class Icp {
  private:
   Params p_;
 };
+
+/// A polygon grown outward by delta_m (round joins), traced on a raster of `cell_m`.
+std::vector<Eigen::Vector2d> GrowOutline(const std::vector<Eigen::Vector2d>& polygon,
+                                         double delta_m, double cell_m = 0.0004);
 
 /// Points every `step` m along a closed polygon.
 std::vector<Eigen::Vector2d> ResampleClosed(const std::vector<Eigen::Vector2d>& polygon,

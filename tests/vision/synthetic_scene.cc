@@ -263,7 +263,7 @@ std::vector<PartShape> PaperLikeParts() {
   p.push_back({"no1_star", Polar(240, [](double a) {
                  const double k = std::fmod(a * 6 / (2 * M_PI), 1.0);
                  double r = 26 + 12 * (1 - std::abs(2 * k - 1));
-                 if (a < 0.12) r -= 6;  // the notch breaks the symmetry
+                 if (a < 0.3) r -= 10;  // a cut-off point breaks the symmetry
                  return r;
                }),
                0.03, false, false});
