@@ -19,7 +19,14 @@ if(TARGET kittwin_hw_real)
   kittwin_add_test(real_dry_run_arm_test SOURCES real_dry_run_arm_test.cc DEPS kittwin_hw_real)
   kittwin_add_test(real_robotiq_registers_test SOURCES real_robotiq_registers_test.cc
                    DEPS kittwin_hw_real)
-  kittwin_add_test(real_real_config_test SOURCES real_real_config_test.cc DEPS kittwin_hw_real)
+  if(TARGET kittwin_scene)
+    # Also loads scenes/real_cell.example.yaml through the scene loader.
+    kittwin_add_test(real_real_config_test SOURCES real_real_config_test.cc
+                     DEPS kittwin_hw_real kittwin_scene)
+    target_compile_definitions(real_real_config_test PRIVATE KITTWIN_HAVE_SCENE=1)
+  else()
+    kittwin_add_test(real_real_config_test SOURCES real_real_config_test.cc DEPS kittwin_hw_real)
+  endif()
   kittwin_add_test(real_rtde_client_test SOURCES real_rtde_client_test.cc
                    DEPS kittwin_hw_test_peers LABELS integration)
   kittwin_add_test(real_ur_arm_test SOURCES real_ur_arm_test.cc
@@ -45,4 +52,7 @@ endif()
 if(TARGET kittwin_hw_sim)
   kittwin_add_test(sim_camera_test SOURCES sim_camera_test.cc DEPS kittwin_hw_sim
                    LABELS integration)
+endif()
+if(TARGET kittwin_hw_sim)
+  kittwin_add_test(sim_arm_test SOURCES sim_arm_test.cc DEPS kittwin_hw_sim LABELS integration)
 endif()

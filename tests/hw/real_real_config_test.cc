@@ -119,3 +119,44 @@ TEST(RealConfigTest, UnknownKeysAreRejected) {
 
 }  // namespace
 }  // namespace kittwin::hw::real
+
+#ifdef KITTWIN_HAVE_SCENE
+#include "scene/scene.h"
+
+namespace kittwin::hw::real {
+namespace {
+
+TEST(RealConfigTest, TheExampleCellFileLoadsAndParses) {
+  const scene::Scene s = scene::LoadScene("scenes/real_cell.example.yaml");
+  EXPECT_EQ(s.backend, "real");
+  const RealCellConfig c = ParseRealCellConfig(s.hardware);
+  EXPECT_EQ(c.arm.host, "192.168.1.10");
+  EXPECT_EQ(c.gripper.host, "192.168.1.11");
+  EXPECT_DOUBLE_EQ(c.arm.time_scale, 4.0);
+  EXPECT_DOUBLE_EQ(c.arm.limits.max_joint_speed_rad_s, 0.5);
+  EXPECT_DOUBLE_EQ(c.arm.limits.q_max_rad[1], 0.0);
+  EXPECT_DOUBLE_EQ(c.arm.limits.workspace_min_m.z(), 0.03);
+  EXPECT_EQ(c.camera.device, "any");
+  // The twin's camera mount and the calibrated hand-eye agree in the example.
+  EXPECT_LT((c.X_FC.translation() - s.camera.X_FC.translation()).norm(), 1e-12);
+  // Every declared key is in the example, so it documents them all.
+  for (const auto& key : RealCellConfigKeys()) EXPECT_TRUE(s.hardware.Has(key)) << key;
+}
+
+TEST(RealConfigTest, ABadHardwareValueInTheFileNamesFileAndKey) {
+  const scene::Scene s = scene::LoadScene("scenes/real_cell.example.yaml");
+  ParamSet p = s.hardware;
+  p.Set("arm.watchdog_s", "5");
+  try {
+    ParseRealCellConfig(p);
+    FAIL();
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("real_cell.example.yaml: hardware"), std::string::npos) << m;
+    EXPECT_NE(m.find("arm.watchdog_s"), std::string::npos) << m;
+  }
+}
+
+}  // namespace
+}  // namespace kittwin::hw::real
+#endif

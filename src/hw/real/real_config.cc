@@ -138,9 +138,9 @@ RealCellConfig ParseRealCellConfig(const ParamSet& p) {
   a.limits.max_joint_speed_rad_s = p.Double("arm.max_joint_speed_rad_s", 1.0, 0.01, 3.15);
   a.limits.max_tcp_speed_m_s = p.Double("arm.max_tcp_speed_m_s", 0.5, 0.01, 2.0);
   const MotionLimits defaults;
-  const auto q_min = Numbers(p, "arm.joint_min_rad", 6, -2 * M_PI - 1e-9, 2 * M_PI + 1e-9,
+  const auto q_min = Numbers(p, "arm.joint_min_rad", 6, -2 * M_PI - 1e-3, 2 * M_PI + 1e-3,
                              {defaults.q_min_rad.data(), defaults.q_min_rad.data() + 6});
-  const auto q_max = Numbers(p, "arm.joint_max_rad", 6, -2 * M_PI - 1e-9, 2 * M_PI + 1e-9,
+  const auto q_max = Numbers(p, "arm.joint_max_rad", 6, -2 * M_PI - 1e-3, 2 * M_PI + 1e-3,
                              {defaults.q_max_rad.data(), defaults.q_max_rad.data() + 6});
   for (int j = 0; j < 6; ++j) {
     a.limits.q_min_rad[j] = q_min[j];
