@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <vector>
 
 #include "planning/cartesian.h"
@@ -91,10 +92,18 @@ void BM_CollisionCheck(benchmark::State& state) {
   size_t i = 0, valid = 0;
   for (auto _ : state) valid += scene->IsValid(qs[i++ & 1023]);
   state.SetItemsProcessed(state.iterations());
+  // Google Benchmark's rates are per CPU second: checks per second of one busy core.
   state.counters["checks_per_s"] = benchmark::Counter(state.iterations(), benchmark::Counter::kIsRate);
   state.counters["valid_fraction"] = static_cast<double>(valid) / state.iterations();
 }
 BENCHMARK(BM_CollisionCheck);
+
+// Thread CPU time (s): the machine is shared, so wall time overstates the cost.
+double CpuSeconds() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
 
 struct Query {
   JointVector start;
@@ -131,15 +140,18 @@ void RunPlanning(benchmark::State& state, bool wall) {
   if (wall) AddWall(scene.get());
   Planner planner(scene.get());
   const std::vector<Query> queries = TypicalQueries(200);
-  std::vector<double> ms;
+  std::vector<double> ms, wall_ms;
   size_t i = 0, solved = 0, planned = 0;
   int64_t checks = 0;
   double check_time_s = 0;
   for (auto _ : state) {
     const Query& q = queries[i % queries.size()];
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = CpuSeconds();
     const PlanResult r = planner.PlanToPose(q.start, q.goal, Cell().kin, 100 + i);
-    const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double dt = CpuSeconds() - c0;
+    wall_ms.push_back(
+        1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     ms.push_back(1e3 * dt);
     checks += r.checks;
     check_time_s += dt;
@@ -148,12 +160,16 @@ void RunPlanning(benchmark::State& state, bool wall) {
     ++i;
   }
   std::sort(ms.begin(), ms.end());
-  state.counters["median_ms"] = ms[ms.size() / 2];
-  state.counters["p95_ms"] = ms[std::min(ms.size() - 1, static_cast<size_t>(0.95 * ms.size()))];
+  std::sort(wall_ms.begin(), wall_ms.end());
+  const size_t p95 = std::min(ms.size() - 1, static_cast<size_t>(0.95 * ms.size()));
+  state.counters["median_cpu_ms"] = ms[ms.size() / 2];
+  state.counters["p95_cpu_ms"] = ms[p95];
+  state.counters["median_wall_ms"] = wall_ms[ms.size() / 2];
+  state.counters["p95_wall_ms"] = wall_ms[p95];
   state.counters["solved_fraction"] = static_cast<double>(solved) / ms.size();
   state.counters["ompl_fraction"] = static_cast<double>(planned) / ms.size();
   state.counters["checks_per_query"] = static_cast<double>(checks) / ms.size();
-  state.counters["checks_per_s"] = checks / check_time_s;
+  state.counters["checks_per_cpu_s"] = checks / check_time_s;
 }
 
 void BM_PlanTypical(benchmark::State& state) { RunPlanning(state, false); }

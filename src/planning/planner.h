@@ -29,7 +29,7 @@ struct PlannerParams {
   int max_checks = 100000;             // validity checks per attempt (the termination bound)
   bool simplify = true;
   int simplify_max_checks = 20000;     // validity checks the simplifier may spend
-  double range_rad = 0.0;              // planner step (0 = OMPL's default)
+  double range_rad = 1.0;              // planner step (rad, L2; 0 = OMPL's default, 20% of extent)
   double resolution_rad = 0.02;        // motion check step during planning (L2 in joint space)
   double max_path_length_factor = 3.0; // 0 = off; else reject length > factor * straight + 1 rad
   int retries = 3;                     // extra attempts (new seeds) after a failed/rejected one
