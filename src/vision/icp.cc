@@ -63,13 +63,31 @@ class NearestGrid {
       }
     }
   }
-  const Eigen::Vector2d& Nearest(const Eigen::Vector2d& p) const {
+  // The grid gives the nearest target sample to within a cell; the exact nearest point is then
+  // found on the outline's segments around that sample (target = a closed resampled outline).
+  Eigen::Vector2d Nearest(const Eigen::Vector2d& p) const {
     const auto [x, y] = Cell(p);
     const int label = labels_.at<int>(y, x);
     const int idx = (label >= 0 && label < static_cast<int>(label_to_index_.size()))
-                        ? label_to_index_[label]
+                        ? std::max(0, label_to_index_[label])
                         : 0;
-    return target_[std::max(0, idx)];
+    const int n = static_cast<int>(target_.size());
+    Eigen::Vector2d best = target_[idx];
+    double bd = (best - p).squaredNorm();
+    for (int k = -3; k < 3; ++k) {
+      const Eigen::Vector2d& a = target_[((idx + k) % n + n) % n];
+      const Eigen::Vector2d& b = target_[((idx + k + 1) % n + n) % n];
+      const Eigen::Vector2d e = b - a;
+      const double len2 = e.squaredNorm();
+      const double t = len2 > 0 ? std::clamp((p - a).dot(e) / len2, 0.0, 1.0) : 0.0;
+      const Eigen::Vector2d q = a + t * e;
+      const double d = (q - p).squaredNorm();
+      if (d < bd) {
+        bd = d;
+        best = q;
+      }
+    }
+    return best;
   }
 
  private:
@@ -113,7 +131,7 @@ Run RunIcp(const std::vector<Eigen::Vector2d>& src, const NearestGrid& g, double
     const Eigen::Matrix2d R = Rot(r.angle);
     // Correspondences, then the 2D Kabsch step on the centred pairs.
     Eigen::Vector2d ms = Eigen::Vector2d::Zero(), mt = Eigen::Vector2d::Zero();
-    std::vector<Eigen::Vector2d> moved(src.size()), near(src.size());
+    std::vector<Eigen::Vector2d> moved(src.size()), near(src.size());  // NOLINT
     for (size_t i = 0; i < src.size(); ++i) {
       moved[i] = R * src[i] + r.t;
       near[i] = g.Nearest(moved[i]);

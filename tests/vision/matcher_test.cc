@@ -1,0 +1,111 @@
+// Matcher: parts find their own (slightly larger) pockets by Hu distance + area filter; the
+// global mode's one-to-one assignment fixes a case the paper's greedy choice gets wrong; every
+// pair's cost is reported.
+#include "vision/matcher.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "common/error.h"
+#include "synthetic_scene.h"
+#include "vision/contour_analysis.h"
+
+namespace kittwin::vision {
+namespace {
+
+Detection FromRing(int id, ViewKind view, const testing::Ring& r) {
+  Detection d;
+  d.id = id;
+  d.view = view;
+  for (const auto& p : r) d.contour_W.emplace_back(p.x(), p.y(), 0.0);
+  d.area_m2 = PolygonArea(d.contour_W);
+  for (size_t i = 0; i < r.size(); ++i) d.perimeter_m += (r[(i + 1) % r.size()] - r[i]).norm();
+  const Eigen::Vector2d c = testing::Centroid(r);
+  d.centroid_W = {c.x(), c.y(), 0};
+  d.hu = HuMoments(d.contour_W);
+  return d;
+}
+
+testing::Ring Regular(int n, double r) {
+  testing::Ring out;
+  for (int i = 0; i < n; ++i) out.emplace_back(r * std::cos(2 * M_PI * i / n), r * std::sin(2 * M_PI * i / n));
+  return out;
+}
+
+TEST(MatcherTest, PartsFindTheirPockets) {
+  const auto parts = testing::PaperLikeParts();
+  std::vector<Detection> objects, holes;
+  for (size_t i = 0; i < parts.size(); ++i) {
+    objects.push_back(FromRing(static_cast<int>(i), ViewKind::kObjects,
+                               testing::Transform(parts[i].outline, 0.1 * i, 0, 0.3 * i)));
+  }
+  // Pockets in another order, rotated, grown by the gap.
+  for (size_t k = 0; k < parts.size(); ++k) {
+    const size_t i = (k * 3 + 2) % parts.size();
+    holes.push_back(FromRing(static_cast<int>(10 + i), ViewKind::kHoles,
+                             testing::Transform(testing::Offset(parts[i].outline, 0.00225),
+                                                0.1 * k, 0.5, -0.7 * k)));
+  }
+  for (MatchMode mode : {MatchMode::kPaper, MatchMode::kGlobal}) {
+    const auto r = Matcher().Match(objects, holes, mode);
+    ASSERT_EQ(r.matches.size(), parts.size()) << ToString(mode);
+    for (const auto& m : r.matches) EXPECT_EQ(m.hole, m.object + 10) << ToString(mode);
+    EXPECT_EQ(r.pairs.size(), parts.size() * parts.size());
+  }
+}
+
+TEST(MatcherTest, AreaFilterSeparatesSimilarShapesOfDifferentSize) {
+  // Hu moments are scale invariant: without the area filter a small square matches a big pocket.
+  const std::vector<Detection> objects{
+      FromRing(0, ViewKind::kObjects, Regular(4, 0.03)),
+      FromRing(1, ViewKind::kObjects, Regular(4, 0.05))};
+  const std::vector<Detection> holes{FromRing(2, ViewKind::kHoles, Regular(4, 0.0535)),
+                                     FromRing(3, ViewKind::kHoles, Regular(4, 0.0335))};
+  const auto r = Matcher().Match(objects, holes, MatchMode::kPaper);
+  ASSERT_EQ(r.matches.size(), 2u);
+  EXPECT_EQ(r.matches[0].hole, 3);
+  EXPECT_EQ(r.matches[1].hole, 2);
+  EXPECT_FALSE(r.pairs[0].area_ok);  // small object, big hole
+}
+
+TEST(MatcherTest, GlobalBeatsGreedy) {
+  // A pentagon and a hexagon of the same area: their Hu distance is tiny, so the greedy choice
+  // of the first object can take the other's pocket; the global assignment (with the area term)
+  // gets both right.
+  const double rp = 0.04, rh = rp * std::sqrt((5 * std::sin(2 * M_PI / 5)) / (6 * std::sin(M_PI / 3)));
+  const std::vector<Detection> objects{FromRing(0, ViewKind::kObjects, Regular(6, rh)),
+                                       FromRing(1, ViewKind::kObjects, Regular(5, rp * 0.94))};
+  const std::vector<Detection> holes{
+      FromRing(2, ViewKind::kHoles, testing::Offset(Regular(5, rp * 0.94), 0.00225)),
+      FromRing(3, ViewKind::kHoles, testing::Offset(Regular(6, rh), 0.00225))};
+  const auto g = Matcher().Match(objects, holes, MatchMode::kGlobal);
+  ASSERT_EQ(g.matches.size(), 2u);
+  EXPECT_EQ(g.matches[0].hole, 3);
+  EXPECT_EQ(g.matches[1].hole, 2);
+  double total_g = 0;
+  for (const auto& m : g.matches) total_g += m.cost;
+  const auto p = Matcher().Match(objects, holes, MatchMode::kPaper);
+  double total_p = 0;
+  for (const auto& m : p.matches) total_p += m.cost;
+  EXPECT_LE(total_g, total_p + 1e-12);
+}
+
+TEST(MatcherTest, NoHolesNoMatches) {
+  const std::vector<Detection> objects{FromRing(0, ViewKind::kObjects, Regular(4, 0.03))};
+  const auto r = Matcher().Match(objects, {}, MatchMode::kGlobal);
+  EXPECT_TRUE(r.matches.empty());
+  EXPECT_TRUE(r.pairs.empty());
+}
+
+TEST(MatcherTest, ModesAndParams) {
+  EXPECT_EQ(ParseMatchMode("paper"), MatchMode::kPaper);
+  EXPECT_THROW(ParseMatchMode("best"), InputError);
+  ParamSet s("t: vision");
+  s.Set("area_ratio_min", "1.5");
+  s.Set("area_ratio_max", "1.2");
+  EXPECT_THROW(Matcher::Params::Read(s), InputError);
+}
+
+}  // namespace
+}  // namespace kittwin::vision
