@@ -496,6 +496,55 @@ Polygon Offset(const Polygon& polygon, double delta_m, double arc_tolerance_m) {
   return all.front();
 }
 
+namespace {
+
+void DouglasPeucker(const Ring& r, size_t i, size_t j, double tol, std::vector<bool>& keep) {
+  // Points strictly between i and j (indices modulo n, j after i).
+  const size_t n = r.size();
+  double worst = -1;
+  size_t at = i;
+  for (size_t k = (i + 1) % n; k != j; k = (k + 1) % n) {
+    const double d = PointSegmentDistance(r[k], r[i], r[j]);
+    if (d > worst) worst = d, at = k;
+  }
+  if (worst > tol) {
+    keep[at] = true;
+    DouglasPeucker(r, i, at, tol, keep);
+    DouglasPeucker(r, at, j, tol, keep);
+  }
+}
+
+Ring SimplifiedRing(const Ring& r, double tol) {
+  const size_t n = r.size();
+  if (n <= 3) return r;
+  // Anchors: point 0 and the point farthest from it.
+  size_t far = 0;
+  for (size_t k = 1; k < n; ++k)
+    if ((r[k] - r[0]).squaredNorm() > (r[far] - r[0]).squaredNorm()) far = k;
+  std::vector<bool> keep(n, false);
+  keep[0] = keep[far] = true;
+  DouglasPeucker(r, 0, far, tol, keep);
+  DouglasPeucker(r, far, 0, tol, keep);
+  Ring out;
+  for (size_t k = 0; k < n; ++k)
+    if (keep[k]) out.push_back(r[k]);
+  return out;
+}
+
+}  // namespace
+
+Polygon Simplified(const Polygon& polygon, double tolerance_m) {
+  Polygon out;
+  out.outer = SimplifiedRing(polygon.outer, tolerance_m);
+  if (out.outer.size() < 3) out.outer = polygon.outer;
+  for (const Ring& h : polygon.holes) {
+    Ring s = SimplifiedRing(h, tolerance_m);
+    out.holes.push_back(s.size() >= 3 ? s : h);
+  }
+  if (!ValidatePolygon(out).empty()) return polygon;
+  return out;
+}
+
 std::vector<Polygon> Union(const std::vector<Polygon>& polygons) {
   return RunClipper(cl::ctUnion, polygons, {});
 }

@@ -40,6 +40,11 @@ Polygon Offset(const Polygon& polygon, double delta_m, double arc_tolerance_m = 
 std::vector<Polygon> OffsetAll(const Polygon& polygon, double delta_m,
                                double arc_tolerance_m = 1e-5);
 
+/// Douglas-Peucker simplification of every ring: removes points so that each removed point lies
+/// within `tolerance_m` of the simplified ring (so the boundary moves at most that far, both
+/// ways). A ring that would become invalid (fewer than 3 points, self-intersecting) is kept.
+Polygon Simplified(const Polygon& polygon, double tolerance_m);
+
 /// Union of polygons (non-zero fill), as outer rings with their holes, largest first.
 std::vector<Polygon> Union(const std::vector<Polygon>& polygons);
 

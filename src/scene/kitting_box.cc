@@ -83,13 +83,52 @@ void AddPrisms(const Polygon& region, double z0, double z1, std::vector<geometry
   for (Ring& r : geometry::ConvexPieces(region)) out.push_back({std::move(r), z0, z1});
 }
 
-void AddRegion(const std::vector<Polygon>& regions, double z0, double z1,
+// Adds `regions` extruded over [z0, z1] to the mesh, and to the collision pieces cut into
+// square tiles of `tile` (0: no tiles) so that every prism is small and local: Bullet's compound
+// then pairs a part's hulls only with the prisms next to them. Full tiles in a row are merged.
+void AddRegion(const std::vector<Polygon>& regions, double z0, double z1, double tile,
                std::vector<geometry::ConvexPrism>& pieces, geometry::TriangleMesh& mesh) {
   if (!(z1 > z0)) return;
   for (const Polygon& p : regions) {
     if (geometry::Area(p) < 1e-10) continue;  // slivers from rounding
-    AddPrisms(p, z0, z1, pieces);
     geometry::Append(mesh, geometry::Extrude(p, z0, z1));
+    const Eigen::AlignedBox2d b = geometry::Bounds(p);
+    if (tile <= 0 || b.sizes().maxCoeff() <= tile) {
+      AddPrisms(p, z0, z1, pieces);
+      continue;
+    }
+    const int nx = static_cast<int>(std::ceil(b.sizes().x() / tile - 1e-9));
+    const int ny = static_cast<int>(std::ceil(b.sizes().y() / tile - 1e-9));
+    const double tx = b.sizes().x() / nx, ty = b.sizes().y() / ny;
+    for (int j = 0; j < ny; ++j) {
+      const double y0 = b.min().y() + j * ty, y1 = (j + 1 == ny) ? b.max().y() : y0 + ty;
+      int run_start = -1;  // a run of full tiles in this row
+      auto flush = [&](int end) {
+        if (run_start < 0) return;
+        const double x0 = b.min().x() + run_start * tx;
+        const double x1 = (end == nx) ? b.max().x() : b.min().x() + end * tx;
+        pieces.push_back({Rect(x0, y0, x1, y1), z0, z1});
+        run_start = -1;
+      };
+      for (int i = 0; i < nx; ++i) {
+        const double x0 = b.min().x() + i * tx, x1 = (i + 1 == nx) ? b.max().x() : x0 + tx;
+        const Polygon cell{Rect(x0, y0, x1, y1), {}};
+        const std::vector<Polygon> parts = geometry::Intersection({p}, {cell});
+        double area = 0;
+        for (const Polygon& q : parts) area += geometry::Area(q);
+        const bool full = parts.size() == 1 && parts[0].holes.empty() &&
+                          area >= (x1 - x0) * (y1 - y0) * (1 - 1e-9);
+        if (full) {
+          if (run_start < 0) run_start = i;
+          continue;
+        }
+        flush(i);
+        for (const Polygon& q : parts) {
+          if (geometry::Area(q) > 1e-12) AddPrisms(q, z0, z1, pieces);
+        }
+      }
+      flush(nx);
+    }
   }
 }
 
@@ -108,8 +147,11 @@ BoxSpec MakeKittingBox(const std::vector<PartSpec>& parts, const BoxOptions& o) 
   double max_depth = 0;
   for (size_t i = 0; i < parts.size(); ++i) {
     const PartSpec& part = parts[i];
-    const Polygon pocket = half_gap > 0 ? geometry::Offset(part.footprint, half_gap, o.arc_tolerance_m)
-                                        : geometry::Normalized(part.footprint);
+    // Fewer pocket edges = fewer collision prisms (each prism can hold one pocket edge only).
+    const Polygon pocket = geometry::Simplified(
+        half_gap > 0 ? geometry::Offset(part.footprint, half_gap, o.arc_tolerance_m)
+                     : geometry::Normalized(part.footprint),
+        o.simplify_tolerance_m);
     if (pocket.outer.empty()) bad("part " + part.name + " has an empty pocket");
     max_depth = std::max(max_depth, o.depth_fraction * part.height_m);
     Item it;
@@ -199,18 +241,18 @@ BoxSpec MakeKittingBox(const std::vector<PartSpec>& parts, const BoxOptions& o) 
     cell_polygons.push_back(cell);
     const Polygon& pocket = pocket_in_B[cell_part[k]];
     // Rim around this pocket: the cell minus the pocket's outer ring (islands added below).
-    AddRegion(geometry::Difference({cell}, {Polygon{pocket.outer, {}}}), o.floor_m, top, box.pieces, box.mesh);
+    AddRegion(geometry::Difference({cell}, {Polygon{pocket.outer, {}}}), o.floor_m, top, o.tile_m, box.pieces, box.mesh);
     // Islands (the holes of a part leave pins standing in the pocket), full height.
     for (const Ring& h : pocket.holes) {
       Ring island(h.rbegin(), h.rend());
-      AddRegion({Polygon{island, {}}}, o.floor_m, top, box.pieces, box.mesh);
+      AddRegion({Polygon{island, {}}}, o.floor_m, top, o.tile_m, box.pieces, box.mesh);
     }
     // Filler under a pocket shallower than the deepest one.
     const double floor_z = top - box.pockets[cell_part[k]].depth_m;
-    if (floor_z > o.floor_m + 1e-9) AddRegion({pocket}, o.floor_m, floor_z, box.pieces, box.mesh);
+    if (floor_z > o.floor_m + 1e-9) AddRegion({pocket}, o.floor_m, floor_z, 0.0, box.pieces, box.mesh);
   }
   // What the cells leave of the plate (row ends, between rows): full height.
-  AddRegion(geometry::Difference({plate}, cell_polygons), o.floor_m, top, box.pieces, box.mesh);
+  AddRegion(geometry::Difference({plate}, cell_polygons), o.floor_m, top, 0.0, box.pieces, box.mesh);
   return box;
 }
 

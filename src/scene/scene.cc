@@ -144,7 +144,9 @@ Scene LoadScene(const std::filesystem::path& path, const LoadOptions& options) {
     o.depth_fraction = b.Double("depth_fraction", 0.05, 0.95);
     o.wall_m = b.Double("wall_mm", 2.0, 100.0) / 1000.0;
     o.floor_m = b.Double("floor_mm", 2.0, 100.0) / 1000.0;
-    o.arc_tolerance_m = b.DoubleOr("arc_tolerance_mm", 0.02, 0.001, 0.5) / 1000.0;
+    o.arc_tolerance_m = b.DoubleOr("arc_tolerance_mm", 0.05, 0.001, 0.5) / 1000.0;
+    o.simplify_tolerance_m = b.DoubleOr("simplify_tolerance_mm", 0.05, 0.0, 0.5) / 1000.0;
+    o.tile_m = b.DoubleOr("tile_mm", 0.0, 0.0, 500.0) / 1000.0;
     o.align_pockets = b.BoolOr("align_pockets", true);
     b.RejectUnknown();
     s.box = MakeKittingBox(s.parts, o);
