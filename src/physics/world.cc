@@ -79,6 +79,8 @@ WorldOptions WorldOptions::FromParams(const ParamSet& p) {
   o.friction_erp = p.Double("friction_erp", o.friction_erp, 0.0, 1.0);
   o.cfm = p.Double("cfm", o.cfm, 0.0, 1.0);
   o.finger_friction = p.Double("finger_friction", o.finger_friction, 0.0, 5.0);
+  o.finger_spinning_friction_m =
+      p.Double("finger_spinning_friction_m", o.finger_spinning_friction_m, 0.0, 0.05);
   o.table_friction = p.Double("table_friction", o.table_friction, 0.0, 5.0);
   o.box_friction = p.Double("box_friction", o.box_friction, 0.0, 5.0);
   o.robot_friction = p.Double("robot_friction", o.robot_friction, 0.0, 5.0);
@@ -371,6 +373,9 @@ void World::Impl::BuildRobot(const robot::RobotModel& arm, const robot::RobotMod
     col->setCollisionShape(compound.get());
     shapes.push_back(std::move(compound));
     ConfigureBody(col.get(), l.gripper ? options.finger_friction : options.robot_friction);
+    // Finger pads touch over a patch, not a point: torsional friction about the contact normal
+    // (Bullet multiplies it with the part's spinning friction of 1).
+    if (l.gripper) col->setSpinningFriction(options.finger_spinning_friction_m);
     col->setUserIndex(static_cast<int>(&l - links.data()));
     l.collider = col.get();
     if (l.mb_link < 0)
@@ -481,6 +486,7 @@ World::World(const scene::Scene& scene, const scene::Layout& layout, const robot
     info.m_angularDamping = 0.0;
     auto body = std::make_unique<btRigidBody>(info);
     I.ConfigureBody(body.get(), spec.friction);
+    body->setSpinningFriction(1.0);  // a factor: the finger pads carry the patch radius
     body->setUserIndex(i);
     body->setSleepingThresholds(0.002, 0.02);  // 2 mm/s, ~1 deg/s for 2 s: really at rest
     if (!options.allow_sleep) body->setActivationState(DISABLE_DEACTIVATION);

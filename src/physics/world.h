@@ -34,7 +34,8 @@ struct WorldOptions {
   double contact_erp = 0.2;      // physics.contact_erp
   double friction_erp = 0.2;     // physics.friction_erp
   double cfm = 0.0;              // physics.cfm
-  double finger_friction = 1.0;  // physics.finger_friction (combined as the product)
+  double finger_friction = 2.0;  // physics.finger_friction (Bullet multiplies: 2.0 x PLA 0.5 = 1.0)
+  double finger_spinning_friction_m = 0.01;  // physics.finger_spinning_friction_m: pad radius
   double table_friction = 0.6;   // physics.table_friction
   double box_friction = 0.6;     // physics.box_friction
   double robot_friction = 0.5;   // physics.robot_friction (arm links)

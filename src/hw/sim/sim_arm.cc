@@ -67,8 +67,13 @@ void SimArm::ResetTo(const robot::JointVector& q) {
 
 void SimArm::Servo(double t) {
   robot::JointVector q = hold_, qd = robot::JointVector::Zero();
-  if (trajectory_) q = SampleTrajectory(*trajectory_, t + clock_.step_s() - t0_, &qd);
-  // The reference at the end of the step about to be taken.
+  if (trajectory_) {
+    // The servo seeks qd + kp (q - q_now) / dt over the step: the position term aims at the
+    // reference now and the velocity term carries it along to the reference at t + dt.
+    const double dt = clock_.step_s();
+    q = SampleTrajectory(*trajectory_, t - t0_, nullptr);
+    qd = (SampleTrajectory(*trajectory_, t + dt - t0_, nullptr) - q) / dt;
+  }
   for (int i = 0; i < 6; ++i)
     world_.SetJointMotor(joints_[i], q[i], qd[i], options_.kp, options_.kd, effort_[i]);
 }

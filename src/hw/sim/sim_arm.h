@@ -12,7 +12,7 @@
 namespace kittwin::hw::sim {
 
 struct SimArmOptions {
-  double kp = 0.3;                 // position error corrected per step (fraction)
+  double kp = 0.5;                 // position error corrected per step (fraction)
   double kd = 1.0;                 // velocity error corrected per step (fraction)
   double settle_timeout_s = 2.0;   // after the last knot: wait at most this to settle
   double settle_tolerance_rad = 2e-5;

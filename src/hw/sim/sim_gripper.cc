@@ -101,7 +101,9 @@ void SimGripper::Servo(double /*t*/) {
         // Proximal and middle close positive; the distal may be driven either way.
         const double lag = k == 2 ? std::abs(targets[k] - q) : targets[k] - q;
         const bool touching = world_.LinkTouches(F.link[k], -2);
-        if ((touching && lag > options_.contact_lag_rad) || lag > options_.block_lag_rad) {
+        const bool stalled = std::abs(world_.JointVelocity(F.joint[k])) < options_.stall_speed_rad_s;
+        if ((touching && lag > options_.contact_lag_rad) ||
+            (stalled && lag > options_.block_lag_rad)) {
           F.locked[k] = true;
           F.lock_angle[k] = q;
           F.lock_g[k] = F.g;
@@ -126,8 +128,9 @@ void SimGripper::Servo(double /*t*/) {
       F.dt = F.g >= goal - 1e-9 ? (F.locked[0] || F.locked[1] ? 2 : 3) : 0;
     }
     const auto targets = Targets(F);
+    const bool squeeze_all = options_.squeeze_whole_finger && F.dt == 2;
     for (int k = 0; k < 3; ++k) {
-      if (F.locked[k] && F.dt != 3) {
+      if ((F.locked[k] || squeeze_all) && F.dt != 3) {
         // Squeeze: a velocity servo toward closing, saturated at the grip torque.
         world_.SetJointMotor(F.joint[k], 0.0, 0.5, 0.0, 1.0, torque);
       } else {

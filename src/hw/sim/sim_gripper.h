@@ -22,9 +22,13 @@ struct SimGripperOptions {
   double min_speed_m_s = 0.022;    // speed 0 (data sheet 22-110 mm/s)
   double max_speed_m_s = 0.110;    // speed 255
   double finger_stroke_m = 0.0775; // fingertip travel of a finger from 0 to 255 (155 mm / 2)
-  double block_lag_rad = 0.08;     // a phalanx lagging its target this much is blocked
+  double block_lag_rad = 0.08;     // a phalanx lagging its target this much, stalled, is blocked
+  double stall_speed_rad_s = 0.05;
   double contact_lag_rad = 0.01;   // ... or this much while touching something
   double activation_s = 1.0;
+  /// Once a finger is stopped by contact its actuator keeps driving every phalanx with the
+  /// grip torque (the linkage pushes the whole finger), not only the stopped one.
+  bool squeeze_whole_finger = false;
 };
 
 class SimGripper : public Gripper {

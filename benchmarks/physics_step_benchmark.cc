@@ -1,0 +1,116 @@
+// Cost of one physics step of the cell (all parts, box, table, UR10 + gripper) at rest and while
+// the gripper squeezes a part, and the real-time factor while carrying a part at 1 m/s.
+// Uses scenes/paper_cell.yaml when present, else the physics tests' own three-part scene.
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <filesystem>
+
+#include "../tests/hw/sim_test_util.h"
+#include "../tests/physics/physics_test_util.h"
+#include "hw/sim/sim_cell.h"
+#include "geometry/polygon_ops.h"
+#include "scene/layout.h"
+
+namespace kittwin {
+namespace {
+
+using hw::sim::testing::DownTool;
+
+const scene::Scene& Scene() {
+  static const scene::Scene s = physics::testing::TestScene();
+  return s;
+}
+
+// All parts laid out on the table (first part at a known pose), box placed.
+std::unique_ptr<hw::sim::SimCell> MakeCell(bool all_parts) {
+  const scene::Scene& s = Scene();
+  scene::Layout layout = physics::testing::ParkedLayout(s, physics::testing::BoxPose(s));
+  for (size_t i = 0; i < s.parts.size(); ++i)
+    layout.X_WP[i] = PoseFromXyzRpy(0.45 + 0.13 * (i % 3), 0.35 + 0.13 * (i / 3), s.table_top_z(), 0, 0, 0.2 * i);
+  layout.X_WP[0] = PoseFromXyzRpy(0.65, -0.25, s.table_top_z(), 0, 0, 0.4);
+  physics::WorldOptions o = physics::WorldOptions::FromParams(s.physics);
+  if (!all_parts) o.only_parts = {0};
+  return std::make_unique<hw::sim::SimCell>(s, layout, hw::sim::testing::ArmModel(),
+                                            hw::sim::testing::GripperModel(), o);
+}
+
+struct Grasp {
+  std::unique_ptr<hw::sim::SimCell> cell;
+  robot::Ur10Kinematics kin;
+  Pose X_FT = robot::ToolPointInFlange();
+  Pose X_WR;
+  hw::MotionResult MoveTo(const Pose& X1, double v, double a) {
+    const robot::JointVector q0 = cell->arm().JointPositions();
+    auto tr = hw::sim::testing::LineTrajectory(kin, X_WR, X_FT, q0,
+                                               X_WR * kin.ForwardTool(q0, X_FT), X1, v, a);
+    if (!tr) return {hw::MotionStatus::kRejected, "IK"};
+    return cell->arm().Execute(*tr);
+  }
+};
+
+// Grasps part 0 from above across its PCA axis and lifts it 20 cm (as sim_gripper_test does).
+Grasp GraspPart0(bool all_parts) {
+  Grasp g;
+  g.cell = MakeCell(all_parts);
+  g.X_WR = g.cell->world().LinkPose(0);
+  const scene::Scene& s = Scene();
+  const auto axes = geometry::ComputePrincipalAxes(s.parts[0].footprint);
+  const double dir = 0.4 + axes.major_angle_rad + M_PI / 2;
+  Pose X_above = DownTool(Eigen::Vector3d(0.65, -0.25, s.table_top_z() + 0.3), dir);
+  std::optional<robot::JointVector> q;
+  for (const auto& sol : g.kin.InverseAllTool(g.X_WR.inverse() * X_above, g.X_FT)) {
+    bool above = true;
+    for (const Pose& X : g.kin.ForwardAll(sol)) above = above && X.translation().z() > 0.1;
+    if (above && (!q || (sol - hw::sim::DefaultHomeConfiguration()).norm() <
+                            (*q - hw::sim::DefaultHomeConfiguration()).norm()))
+      q = sol;
+  }
+  g.cell->arm().ResetTo(*q);
+  g.cell->clock().Sleep(0.2);
+  Pose X_grasp = X_above;
+  X_grasp.translation().z() = s.table_top_z() + 0.089;
+  g.MoveTo(X_grasp, 0.25, 1.0);
+  g.cell->gripper().Command(255, 128, 128);
+  g.cell->gripper().WaitForMotion(5.0);
+  g.cell->clock().Sleep(0.3);
+  X_grasp.translation().z() += 0.2;
+  g.MoveTo(X_grasp, 0.5, 2.0);
+  return g;
+}
+
+void BM_StepCellAtRest(benchmark::State& state) {
+  auto cell = MakeCell(true);
+  cell->clock().Sleep(3.0);  // everything settles (resting parts deactivate)
+  for (auto _ : state) cell->clock().Step();
+  state.counters["parts"] = static_cast<double>(Scene().parts.size());
+}
+BENCHMARK(BM_StepCellAtRest)->Unit(benchmark::kMicrosecond);
+
+void BM_StepCellHoldingAPart(benchmark::State& state) {
+  Grasp g = GraspPart0(true);
+  for (auto _ : state) g.cell->clock().Step();
+}
+BENCHMARK(BM_StepCellHoldingAPart)->Unit(benchmark::kMicrosecond);
+
+// Simulated seconds per wall second while carrying the held part 50 cm at 1 m/s (and back).
+void BM_RealTimeFactorCarrying(benchmark::State& state) {
+  Grasp g = GraspPart0(true);
+  Pose X = g.X_WR * g.kin.ForwardTool(g.cell->arm().JointPositions(), g.X_FT);
+  double sim_s = 0.0, wall_s = 0.0;
+  int leg = 0;
+  for (auto _ : state) {
+    Pose X1 = X;
+    X1.translation().y() += (leg++ % 2 == 0) ? 0.5 : 0.0;
+    const double t0 = g.cell->clock().Now();
+    const auto w0 = std::chrono::steady_clock::now();
+    g.MoveTo(X1, 1.0, 4.0);
+    wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+    sim_s += g.cell->clock().Now() - t0;
+  }
+  state.counters["real_time_factor"] = sim_s / wall_s;
+}
+BENCHMARK(BM_RealTimeFactorCarrying)->Unit(benchmark::kMillisecond)->Iterations(6);
+
+}  // namespace
+}  // namespace kittwin
