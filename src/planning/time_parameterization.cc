@@ -40,6 +40,19 @@ void AppendSection(const std::vector<JointVector>& pts, const TimingParams& prm,
       }
     }
   }
+  // At an interior waypoint the velocity turns by the corner angle. The polyline stands for the
+  // smooth curve it samples (a Cartesian line in joint space), whose curvature there is about
+  // turn / length: sections with corners keep 20% of the acceleration for the centripetal part,
+  // speed^2 * turn / length <= 0.2 a_min, and change speed with 80% of the bound.
+  if (n > 2) {
+    amax *= 0.8;
+    const double a_min = prm.max_acceleration.minCoeff();
+    for (size_t k = 1; k + 1 < n; ++k) {
+      const double turn = std::acos(std::clamp(dir[k - 1].dot(dir[k]), -1.0, 1.0));
+      const double len = std::min(cum[k] - cum[k - 1], cum[k + 1] - cum[k]);
+      if (turn > 1e-12) vmax = std::min(vmax, std::sqrt(0.2 * a_min * len / turn));
+    }
+  }
   const double S = cum.back();
   // Trapezoid (or triangle) in arc length s.
   double v = vmax;

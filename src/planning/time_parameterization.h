@@ -3,9 +3,13 @@
 // movej, 1.05 rad/s and 1.4 rad/s^2 on every joint, below the UR10's 120/180 deg/s). The path is
 // cut into sections at corners sharper than corner_tolerance_rad; each section gets one
 // trapezoidal (or triangular) speed profile along its joint-space arc length, starting and ending
-// at rest, with the speed bound the most restrictive joint of the section allows. Joint-space
-// plans (few sharp corners) thus stop at each waypoint, like movej through waypoints; dense
-// Cartesian paths move in one smooth profile. Samples every sample_dt_s plus each section end.
+// at rest, with the speed bound the most restrictive joint of the section allows. In sections
+// with interior waypoints the polyline stands for the smooth curve it samples: 20% of the
+// acceleration is kept for the centripetal part (speed^2 x turn / segment length), 80% for the
+// speed profile; at the polyline's vertices the sampled velocity still turns by up to
+// speed x turn (small for dense paths). Joint-space plans (few sharp corners) stop at each waypoint,
+// like movej through waypoints; dense Cartesian paths move in one smooth profile. Samples every
+// sample_dt_s plus each section end.
 #pragma once
 
 #include <vector>

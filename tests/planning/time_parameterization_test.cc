@@ -95,8 +95,7 @@ TEST(TimeParameterizationTest, DenseSmoothPathIsOneProfile) {
     if (t.qd[i].norm() < 1e-12) ++stops;
   EXPECT_EQ(stops, 0);
   EXPECT_EQ(t.q.back(), path.back());
-  for (size_t i = 0; i < t.q.size(); ++i)
-    for (int j = 0; j < 6; ++j) EXPECT_LE(std::abs(t.qd[i][j]), p.max_velocity[j] * (1 + 1e-9));
+  ExpectWithinLimits(t, p);
 }
 
 TEST(TimeParameterizationTest, DegenerateInputs) {
