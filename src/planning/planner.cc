@@ -150,6 +150,7 @@ PlannerParams PlannerParams::FromParams(const ParamSet& p) {
   o.retries = p.Int("retries", o.retries, 0, 1000);
   o.bounds_window_rad = p.Double("bounds_window", o.bounds_window_rad, 0.1, 4 * kPi);
   o.ik_goals = p.Int("ik_goals", o.ik_goals, 1, 8);
+  o.ik_fallback = p.Bool("ik_fallback", o.ik_fallback);
   return o;
 }
 
@@ -200,17 +201,29 @@ PlanResult Planner::PlanToPose(const JointVector& start, const Pose& X_WF,
   }
   std::stable_sort(ranked.begin(), ranked.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::vector<JointVector> goals;
-  for (const auto& [d, q] : ranked) {
-    if (static_cast<int>(goals.size()) >= params_.ik_goals) break;
-    if (scene_->IsValid(q)) goals.push_back(q);
-  }
-  if (goals.empty()) {
+  std::vector<JointVector> valid;
+  for (const auto& [d, q] : ranked)
+    if (scene_->IsValid(q)) valid.push_back(q);
+  if (valid.empty()) {
     r.status = PlanStatus::kInvalidGoal;
     r.message = "every inverse kinematics solution of the goal pose collides";
     return r;
   }
-  return PlanToGoals(start, goals, seed);
+  const size_t n = std::min(valid.size(), static_cast<size_t>(params_.ik_goals));
+  PlanResult first = PlanToGoals(start, {valid.begin(), valid.begin() + n}, seed);
+  if (first.status == PlanStatus::kSolved || !params_.ik_fallback || n == valid.size())
+    return first;
+  // Fallback: every valid IK solution as a goal (another arm configuration may be reachable).
+  PlanResult second = PlanToGoals(start, valid, MixSeed(seed ^ 0xF00Dull));
+  second.attempts += first.attempts;
+  second.retries += first.attempts;  // the fallback's attempts count as retries
+  second.rejected_long += first.rejected_long;
+  second.rejected_dense += first.rejected_dense;
+  second.checks += first.checks;
+  if (second.status != PlanStatus::kSolved)
+    second.message = first.message + "; with all " + std::to_string(valid.size()) +
+                     " IK goals: " + second.message;
+  return second;
 }
 
 PlanResult Planner::PlanToGoals(const JointVector& start, const std::vector<JointVector>& goals,

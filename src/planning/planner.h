@@ -35,10 +35,11 @@ struct PlannerParams {
   int retries = 3;                     // extra attempts (new seeds) after a failed/rejected one
   double bounds_window_rad = 3.141592653589793;  // search within [min(s,g)-w, max(s,g)+w] of limits
   int ik_goals = 1;                    // PlanToPose: how many valid IK solutions (nearest first)
+  bool ik_fallback = true;             // PlanToPose: on failure, once more with every valid IK goal
 
   /// Reads the keys above from `params` (declared: planner, max_checks, simplify,
   /// simplify_max_checks, range, resolution, max_path_length_factor, retries, bounds_window,
-  /// ik_goals). Does not call RejectUnknown (the section's owner does).
+  /// ik_goals, ik_fallback). Does not call RejectUnknown (the section's owner does).
   static PlannerParams FromParams(const ParamSet& params);
 };
 
@@ -62,8 +63,9 @@ class Planner {
   /// Plans start -> goal. `seed` derives every random stream of this query.
   PlanResult Plan(const robot::JointVector& start, const robot::JointVector& goal, uint64_t seed);
 
-  /// Plans to a flange pose in W: IK solutions (nearest the start first) that are valid are the
-  /// goals; kIkFailed if there is none at all, kInvalidGoal if every one collides.
+  /// Plans to a flange pose in W: the ik_goals valid IK solutions nearest the start are the
+  /// goals (then, if that fails and ik_fallback, all valid ones; those attempts count as
+  /// retries); kIkFailed if there is no IK solution at all, kInvalidGoal if every one collides.
   PlanResult PlanToPose(const robot::JointVector& start, const Pose& X_WF,
                         const robot::Ur10Kinematics& kinematics, uint64_t seed);
 
