@@ -2,10 +2,7 @@
 // from a named view or a given camera pose and writes the frame files (depth.png, color.png,
 // camera.json, truth.json, cloud.ply). Layout stream: Rng::ForIteration(scene.seed, N)
 // .Derive("layout"); sensor stream: .Derive("sensor"). Bad options -> InputError (exit 2).
-#include <Eigen/Core>
 #include <cmath>
-#include <memory>
-#include <optional>
 #include <cstdio>
 #include <sstream>
 #include <string>
@@ -15,10 +12,7 @@
 #include "common/error.h"
 #include "common/pose.h"
 #include "common/rng.h"
-#include "physics/world.h"
-#include "robot/robot_model.h"
-#include "robot/ur10_kinematics.h"
-#include "robot/urdf_loader.h"
+#include "hw/sim/sim_camera.h"
 #include "render/frame_writer.h"
 #include "render/renderer.h"
 #include "render/sensor_model.h"
@@ -99,39 +93,9 @@ int Run(const RenderArgs& a) {
   // The cell as the camera sees it, from the physics world's visual bodies (what the simulated
   // camera renders): table, box, parts and, placed by the UR10's IK so that the flange carries
   // the camera to X_WC, the arm and gripper.
-  std::string arm_note;
-  std::unique_ptr<robot::RobotModel> arm, gripper;
-  std::optional<robot::JointVector> q;
-  if (!a.no_arm) {
-    arm = std::make_unique<robot::RobotModel>(robot::LoadUrdf(scene.arm_urdf));
-    gripper = std::make_unique<robot::RobotModel>(robot::LoadUrdf(scene.gripper_urdf));
-    const robot::Ur10Kinematics kin;
-    const Pose X_BF = scene.X_WR.inverse() * X_WC * scene.camera.X_FC.inverse();
-    robot::JointVector home;
-    home << 0.0, -M_PI / 2, M_PI / 2, -M_PI / 2, -M_PI / 2, 0.0;
-    q = kin.InverseNearest(X_BF, home);
-    if (!q) arm_note = "no UR10 IK solution within the joint limits for this camera pose: ";
-  } else {
-    arm_note = "--no-arm: ";
-  }
-  const bool with_arm = q.has_value();
-  physics::World world(scene, layout, with_arm ? arm.get() : nullptr,
-                       with_arm ? gripper.get() : nullptr);
-  if (with_arm) {
-    for (int k = 0; k < 6; ++k) world.ResetJointPosition(world.arm_joints()[k], (*q)[k]);
-    int flange = world.FindLink("flange");
-    if (flange < 0) flange = world.FindLink("tool0");
-    const Pose X_WC_arm = world.LinkPose(flange) * scene.camera.X_FC;
-    const double err = (X_WC_arm.translation() - X_WC.translation()).norm();
-    std::ostringstream note;
-    note << "the arm is placed by IK (q = " << q->transpose().format(Eigen::IOFormat(4, 0, ", ", ""))
-         << " rad; camera pose off by " << err * 1e3 << " mm), gripper on the flange";
-    arm_note = note.str();
-  } else {
-    arm_note += "the arm is not rendered, the camera stands free of it";
-  }
-  std::vector<render::PosedMesh> meshes;
-  for (const auto& b : world.VisualBodies()) meshes.push_back({b.mesh, b.X_WM, b.rgb});
+  const hw::sim::CameraPlacement cell =
+      hw::sim::PlaceCameraInCell(scene, layout, X_WC, /*with_arm=*/!a.no_arm);
+  const std::vector<render::PosedMesh> meshes = hw::sim::PosedMeshes(*cell.world);
 
   render::Renderer renderer;
   const render::SensorModel model(spec);
@@ -156,7 +120,7 @@ int Run(const RenderArgs& a) {
               where.c_str(), static_cast<unsigned long long>(a.iteration),
               static_cast<unsigned long long>(scene.seed), spec.noise ? "on" : "off", valid,
               frame.frame.depth_mm.size());
-  std::printf("render: %s\n", arm_note.c_str());
+  std::printf("render: %s\n", cell.note.c_str());
   std::printf("render: wrote %s/{depth.png,color.png,camera.json,truth.json,cloud.ply}\n",
               a.out.c_str());
   return 0;

@@ -281,6 +281,14 @@ std::string Renderer::gl_info() const {
 
 RenderedView Renderer::Render(const std::vector<PosedMesh>& meshes, const Pose& X_WC,
                               const CameraIntrinsics& K, bool with_colour) {
+  RenderedView out;
+  RenderInto(meshes, X_WC, K, with_colour, &out);
+  return out;
+}
+
+void Renderer::RenderInto(const std::vector<PosedMesh>& meshes, const Pose& X_WC,
+                          const CameraIntrinsics& K, bool with_colour, RenderedView* out_view) {
+  KITTWIN_DEMAND(out_view != nullptr);
   CheckView(X_WC, K);
   Impl& I = *impl_;
   I.MakeCurrent();
@@ -317,7 +325,7 @@ RenderedView Renderer::Render(const std::vector<PosedMesh>& meshes, const Pose& 
   }
   glBindVertexArray(0);
 
-  RenderedView out;
+  RenderedView& out = *out_view;
   out.K = K;
   out.X_WC = X_WC;
   const size_t n = static_cast<size_t>(K.width) * K.height;
@@ -351,6 +359,7 @@ RenderedView Renderer::Render(const std::vector<PosedMesh>& meshes, const Pose& 
         << " m): " << (100.0 * (back + at_near) / n) << "% of the image shows inner faces";
     throw InputError(msg.str());
   }
+  if (!with_colour) out.rgb.clear();
   if (with_colour) {
     out.rgb.resize(3 * n);
     for (size_t i = 0; i < n; ++i) {
@@ -359,7 +368,6 @@ RenderedView Renderer::Render(const std::vector<PosedMesh>& meshes, const Pose& 
       out.rgb[3 * i + 2] = I.rgba[4 * i + 2];
     }
   }
-  return out;
 }
 
 }  // namespace kittwin::render

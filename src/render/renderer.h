@@ -68,6 +68,10 @@ class Renderer {
   /// Renders `meshes` seen from X_WC. with_colour = false skips the colour read-back.
   RenderedView Render(const std::vector<PosedMesh>& meshes, const Pose& X_WC,
                       const CameraIntrinsics& K, bool with_colour = true);
+  /// The same into `out`, reusing its buffers (no page faults for fresh image buffers: large
+  /// allocations are mmap'd when M_TRIM_THRESHOLD is set without M_MMAP_THRESHOLD).
+  void RenderInto(const std::vector<PosedMesh>& meshes, const Pose& X_WC,
+                  const CameraIntrinsics& K, bool with_colour, RenderedView* out);
 
   /// Drops the cached GPU buffers of `mesh` (call before modifying or freeing it).
   void Forget(const geometry::TriangleMesh* mesh);

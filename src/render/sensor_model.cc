@@ -1,6 +1,6 @@
 // The Carmine sensor model. Order per pixel: surface angle from the exact depth, projector
 // shadow, lateral pixel shift, axial Gaussian noise, disparity quantisation, range limits, mm.
-// Gaussian draws come from a 65536-entry inverse-CDF table indexed by a SplitMix64 stream seeded
+// Gaussian draws come from a 4096-entry inverse-CDF table indexed by a SplitMix64 stream seeded
 // with one draw of the caller's Rng: ~1 ns per draw (Rng::Normal costs ~30 ns: 30 ms a frame).
 #include "render/sensor_model.h"
 
@@ -45,18 +45,18 @@ double NormalQuantile(double p) {
          (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1);
 }
 
-// Standard normal values at the 65536 mid-quantiles, rescaled to unit variance exactly.
-const std::array<float, 65536>& NormalTable() {
-  static const std::array<float, 65536> table = [] {
-    std::array<double, 65536> v{};
+// Standard normal values at the 4096 mid-quantiles (16 KB: stays in L1), rescaled to unit variance exactly.
+const std::array<float, 4096>& NormalTable() {
+  static const std::array<float, 4096> table = [] {
+    std::array<double, 4096> v{};
     double ss = 0;
-    for (int i = 0; i < 65536; ++i) {
-      v[i] = NormalQuantile((i + 0.5) / 65536.0);
+    for (int i = 0; i < 4096; ++i) {
+      v[i] = NormalQuantile((i + 0.5) / 4096.0);
       ss += v[i] * v[i];
     }
-    const double scale = 1.0 / std::sqrt(ss / 65536.0);
-    std::array<float, 65536> t{};
-    for (int i = 0; i < 65536; ++i) t[i] = static_cast<float>(v[i] * scale);
+    const double scale = 1.0 / std::sqrt(ss / 4096.0);
+    std::array<float, 4096> t{};
+    for (int i = 0; i < 4096; ++i) t[i] = static_cast<float>(v[i] * scale);
     return t;
   }();
   return table;
@@ -67,17 +67,17 @@ struct FastNormal {
   uint64_t state;
   uint64_t bits = 0;
   int left = 0;
-  const std::array<float, 65536>& table = NormalTable();
+  const std::array<float, 4096>& table = NormalTable();
   float operator()() {
     if (left == 0) {
       uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
       z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
       z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
       bits = z ^ (z >> 31);
-      left = 4;
+      left = 5;
     }
-    const float x = table[bits & 0xffff];
-    bits >>= 16;
+    const float x = table[bits & 0xfff];
+    bits >>= 12;
     --left;
     return x;
   }
@@ -131,9 +131,10 @@ double ExpectedDepthSigma(double z, double theta, double fx, const SensorSpec& s
   return 0.0;
 }
 
-std::vector<uint8_t> ProjectorShadowMask(const RenderedView& view, double baseline_m) {
+namespace {
+void ShadowMaskInto(const RenderedView& view, double baseline_m, std::vector<uint8_t>& mask) {
   const int W = view.K.width, H = view.K.height;
-  std::vector<uint8_t> mask(static_cast<size_t>(W) * H, 0);
+  mask.assign(static_cast<size_t>(W) * H, 0);
   const double fb = view.K.fx * baseline_m;
   for (int v = 0; v < H; ++v) {
     const float* row = &view.depth_m[static_cast<size_t>(v) * W];
@@ -150,43 +151,67 @@ std::vector<uint8_t> ProjectorShadowMask(const RenderedView& view, double baseli
       }
     }
   }
-  return mask;
 }
 
-std::vector<float> SurfaceCosines(const RenderedView& view) {
+void CosinesInto(const RenderedView& view, std::vector<float>& out) {
   const int W = view.K.width, H = view.K.height;
-  const double fx = view.K.fx, fy = view.K.fy, cx = view.K.cx, cy = view.K.cy;
-  std::vector<float> out(static_cast<size_t>(W) * H, 0.0f);
-  auto P = [&](int u, int v, float z) {
-    return Eigen::Vector3d(z * (u - cx) / fx, z * (v - cy) / fy, z);
-  };
+  out.assign(static_cast<size_t>(W) * H, 0.0f);
+  // Back-projection P(u, v) = z (rx[u], ry[v], 1).
+  std::vector<float> rx(W), ry(H);
+  for (int u = 0; u < W; ++u) rx[u] = static_cast<float>((u - view.K.cx) / view.K.fx);
+  for (int v = 0; v < H; ++v) ry[v] = static_cast<float>((v - view.K.cy) / view.K.fy);
+  const float* D = view.depth_m.data();
   for (int v = 0; v < H; ++v) {
     for (int u = 0; u < W; ++u) {
       const size_t i = static_cast<size_t>(v) * W + u;
-      const float z = view.depth_m[i];
+      const float z = D[i];
       if (z <= 0) continue;
-      // Tangents from central differences where the neighbours are on the same surface,
-      // one-sided otherwise.
-      const float zl = u > 0 ? view.depth_m[i - 1] : 0.f, zr = u < W - 1 ? view.depth_m[i + 1] : 0.f;
-      const float zu = v > 0 ? view.depth_m[i - W] : 0.f, zd = v < H - 1 ? view.depth_m[i + W] : 0.f;
-      const bool l = Continuous(z, zl), r = Continuous(z, zr), up = Continuous(z, zu),
-                 dn = Continuous(z, zd);
+      // Tangents from central differences where the neighbours lie on the same surface,
+      // one-sided otherwise; no estimate (cos = 1) at isolated pixels.
+      const float zl = u > 0 ? D[i - 1] : 0.f, zr = u < W - 1 ? D[i + 1] : 0.f;
+      const float zu = v > 0 ? D[i - W] : 0.f, zd = v < H - 1 ? D[i + W] : 0.f;
+      const bool l = Continuous(z, zl), r = Continuous(z, zr);
+      const bool up = Continuous(z, zu), dn = Continuous(z, zd);
       if (!(l || r) || !(up || dn)) {
         out[i] = 1.0f;
         continue;
       }
-      const Eigen::Vector3d p = P(u, v, z);
-      const Eigen::Vector3d tx = (r ? P(u + 1, v, zr) : p) - (l ? P(u - 1, v, zl) : p);
-      const Eigen::Vector3d ty = (dn ? P(u, v + 1, zd) : p) - (up ? P(u, v - 1, zu) : p);
-      const Eigen::Vector3d n = tx.cross(ty);
-      const double nn = n.norm();
-      out[i] = nn > 0 ? static_cast<float>(std::abs(n.dot(p)) / (nn * p.norm())) : 1.0f;
+      const float px = z * rx[u], py = z * ry[v];
+      // tx = P(right) - P(left), ty = P(down) - P(up), each side replaced by P(u, v) if absent.
+      const float xr = r ? zr * rx[u + 1] : px, xl = l ? zl * rx[u - 1] : px;
+      const float zr_ = r ? zr : z, zl_ = l ? zl : z;
+      const float tx0 = xr - xl, tx1 = ry[v] * (zr_ - zl_), tx2 = zr_ - zl_;
+      const float yd = dn ? zd * ry[v + 1] : py, yu = up ? zu * ry[v - 1] : py;
+      const float zd_ = dn ? zd : z, zu_ = up ? zu : z;
+      const float ty0 = rx[u] * (zd_ - zu_), ty1 = yd - yu, ty2 = zd_ - zu_;
+      const float n0 = tx1 * ty2 - tx2 * ty1, n1 = tx2 * ty0 - tx0 * ty2, n2 = tx0 * ty1 - tx1 * ty0;
+      const float nn = n0 * n0 + n1 * n1 + n2 * n2, pp = px * px + py * py + z * z;
+      const float dot = n0 * px + n1 * py + n2 * z;
+      out[i] = nn > 0 ? std::min(1.0f, std::abs(dot) / std::sqrt(nn * pp)) : 1.0f;
     }
   }
+}
+}  // namespace
+
+std::vector<uint8_t> ProjectorShadowMask(const RenderedView& view, double baseline_m) {
+  std::vector<uint8_t> mask;
+  ShadowMaskInto(view, baseline_m, mask);
+  return mask;
+}
+
+std::vector<float> SurfaceCosines(const RenderedView& view) {
+  std::vector<float> out;
+  CosinesInto(view, out);
   return out;
 }
 
 SensorModel::SensorModel(SensorSpec spec) : spec_(spec) { CheckSensorSpec(spec_); }
+
+namespace {
+// Round half away from zero for the small non-negative values used here (faster than lround).
+inline int RoundPos(float x) { return static_cast<int>(x + 0.5f); }
+inline int RoundAny(float x) { return static_cast<int>(x + 1024.5f) - 1024; }
+}  // namespace
 
 DepthFrame SensorModel::Apply(const RenderedView& view, Rng& rng) const {
   const int W = view.K.width, H = view.K.height;
@@ -197,69 +222,77 @@ DepthFrame SensorModel::Apply(const RenderedView& view, Rng& rng) const {
   out.rgb = view.rgb;
   out.depth_mm.assign(n, 0);
   const SensorSpec& s = spec_;
-  const double lo = s.min_range_m, hi = s.max_range_m;
-  auto to_mm = [&](double z) -> uint16_t {
-    if (!(z >= lo && z <= hi)) return 0;
-    return static_cast<uint16_t>(std::lround(z * 1000.0));
-  };
+  const float lo = static_cast<float>(s.min_range_m), hi = static_cast<float>(s.max_range_m);
+  uint16_t* O = out.depth_mm.data();
   if (!s.noise) {
-    for (size_t i = 0; i < n; ++i) out.depth_mm[i] = to_mm(view.depth_m[i]);
+    for (size_t i = 0; i < n; ++i) {
+      const double z = view.depth_m[i];
+      if (z >= s.min_range_m && z <= s.max_range_m)
+        O[i] = static_cast<uint16_t>(std::lround(z * 1000.0));
+    }
     return out;
   }
 
   FastNormal gauss(rng.Next());
-  const std::vector<uint8_t> shadow =
-      s.shadows ? ProjectorShadowMask(view, s.baseline_m) : std::vector<uint8_t>();
+  // Per-thread scratch images, reused across frames (Apply stays const and thread-safe).
+  thread_local std::vector<uint8_t> shadow;
+  thread_local std::vector<float> cosines;
+  if (s.shadows) ShadowMaskInto(view, s.baseline_m, shadow);
   const bool need_angle = s.axial || s.lateral;
-  const std::vector<float> cosines = need_angle ? SurfaceCosines(view) : std::vector<float>();
+  if (need_angle) CosinesInto(view, cosines);
 
   // Angle terms tabulated over cos(theta): lateral sigma (px) and the axial angle term.
   std::array<float, kAngleTable + 1> lat{}, ax{};
   for (int k = 0; k <= kAngleTable; ++k) {
-    const double theta = ClampAngle(std::acos(static_cast<double>(k) / kAngleTable), s.max_angle_rad);
+    const double theta =
+        ClampAngle(std::acos(static_cast<double>(k) / kAngleTable), s.max_angle_rad);
     lat[k] = static_cast<float>(NguyenLateralSigmaPx(theta));
     const double r = theta / (kHalfPi - theta);
     ax[k] = theta > kPi / 3 ? static_cast<float>(r * r) : 0.0f;
   }
-  auto lookup = [&](const std::array<float, kAngleTable + 1>& t, float c) {
+  auto lookup = [](const std::array<float, kAngleTable + 1>& t, float c) {
     const float x = std::clamp(c, 0.0f, 1.0f) * kAngleTable;
     const int k = std::min(static_cast<int>(x), kAngleTable - 1);
-    const float f = x - k;
-    return t[k] + f * (t[k + 1] - t[k]);
+    return t[k] + (x - k) * (t[k + 1] - t[k]);
   };
 
-  const double fb = s.baseline_m * view.K.fx;
-  const double step = s.disparity_step_px;
+  const float fb = static_cast<float>(s.baseline_m * view.K.fx);
+  const float step = static_cast<float>(s.disparity_step_px), inv_step = 1.0f / step;
+  const float qk = step / fb;  // quantisation step in depth: z^2 * qk
+  const float* D = view.depth_m.data();
+  const float* C = need_angle ? cosines.data() : nullptr;
+  const uint8_t* S = s.shadows ? shadow.data() : nullptr;
   for (int v = 0; v < H; ++v) {
     for (int u = 0; u < W; ++u) {
       const size_t i = static_cast<size_t>(v) * W + u;
       size_t src = i;
       if (s.lateral) {
-        const float c = cosines[i] > 0 ? cosines[i] : 1.0f;
-        const float sigma = lookup(lat, c);
-        const int su = std::clamp(u + static_cast<int>(std::lround(sigma * gauss())), 0, W - 1);
-        const int sv = std::clamp(v + static_cast<int>(std::lround(sigma * gauss())), 0, H - 1);
+        // Lateral noise as a Gaussian pixel shift of the depth sample (Nguyen's sigma_L in px).
+        const float sigma = lookup(lat, C[i] > 0 ? C[i] : 1.0f);
+        const int su = std::clamp(u + RoundAny(sigma * gauss()), 0, W - 1);
+        const int sv = std::clamp(v + RoundAny(sigma * gauss()), 0, H - 1);
         src = static_cast<size_t>(sv) * W + su;
       }
-      const double z = view.depth_m[src];
+      const float z = D[src];
       if (z <= 0) continue;
-      if (s.shadows && shadow[src]) continue;
-      double zm = z;
+      if (S && S[src]) continue;
+      float zm = z;
       if (s.axial) {
-        const double base = 0.0012 + 0.0019 * (z - 0.4) * (z - 0.4);
-        const double sigma_n = base + 0.0001 / std::sqrt(z) * lookup(ax, cosines[src]);
-        double var = sigma_n * sigma_n;
+        const float dz = z - 0.4f;
+        float sigma_n = 0.0012f + 0.0019f * dz * dz;
+        if (C[src] < 0.5f) sigma_n += 0.0001f / std::sqrt(z) * lookup(ax, C[src]);
+        float var = sigma_n * sigma_n;
         if (s.quantization) {
-          const double q = z * z * step / fb;
-          var = std::max(0.0, var - q * q / 12.0);
+          const float q = z * z * qk;
+          var = std::max(0.0f, var - q * q * (1.0f / 12.0f));
         }
         zm += std::sqrt(var) * gauss();
       }
       if (s.quantization && zm > 0) {
-        const double d = std::round(fb / zm / step) * step;
-        zm = d > 0 ? fb / d : 0.0;
+        const float d = static_cast<float>(RoundPos(fb / zm * inv_step)) * step;
+        zm = d > 0 ? fb / d : 0.0f;
       }
-      out.depth_mm[i] = to_mm(zm);
+      if (zm >= lo && zm <= hi) O[i] = static_cast<uint16_t>(RoundPos(zm * 1000.0f));
     }
   }
   return out;
@@ -268,7 +301,8 @@ DepthFrame SensorModel::Apply(const RenderedView& view, Rng& rng) const {
 DepthFrame CaptureCarmine(Renderer& renderer, const SensorModel& model,
                           const std::vector<PosedMesh>& meshes, const Pose& X_WC,
                           const CameraIntrinsics& K, Rng& rng) {
-  const RenderedView view = renderer.Render(meshes, X_WC, K, /*with_colour=*/true);
+  thread_local RenderedView view;  // reused: no fresh image buffers per frame
+  renderer.RenderInto(meshes, X_WC, K, /*with_colour=*/true, &view);
   return model.Apply(view, rng);
 }
 

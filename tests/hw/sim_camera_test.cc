@@ -17,7 +17,8 @@
 namespace kittwin::hw::sim {
 namespace {
 
-const int kTrim = (mallopt(M_TRIM_THRESHOLD, 1 << 30), 0);  // llvmpipe: see engineering notes
+// llvmpipe: see engineering notes; raising M_MMAP_THRESHOLD too keeps image buffers on the heap.
+const int kTrim = (mallopt(M_TRIM_THRESHOLD, 1 << 30), mallopt(M_MMAP_THRESHOLD, 1 << 30), 0);
 
 std::filesystem::path Source(const std::string& rel) {
   return std::filesystem::path(KITTWIN_SOURCE_DIR) / rel;

@@ -12,8 +12,10 @@
 
 namespace kittwin::render::testing {
 
-// llvmpipe page-faults every frame when glibc trims the heap (engineering notes).
-inline const int kTrimThreshold = (mallopt(M_TRIM_THRESHOLD, 1 << 30), 0);
+// llvmpipe page-faults every frame when glibc trims the heap (engineering notes); M_TRIM_THRESHOLD
+// turns off the dynamic mmap threshold, so image buffers would be fresh mmaps: raise both.
+inline const int kTrimThreshold =
+    (mallopt(M_TRIM_THRESHOLD, 1 << 30), mallopt(M_MMAP_THRESHOLD, 1 << 30), 0);
 
 /// Closed box of `size` centred on the origin, outward CCW triangles.
 inline geometry::TriangleMesh Box(const Eigen::Vector3d& size) {

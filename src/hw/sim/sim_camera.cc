@@ -3,7 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include <sstream>
+
 #include "common/error.h"
+#include "robot/ur10_kinematics.h"
+#include "robot/urdf_loader.h"
 
 namespace kittwin::hw::sim {
 
@@ -18,6 +22,53 @@ render::SensorSpec SensorSpecFromCamera(const scene::CameraSpec& c) {
   s.lateral = c.noise.lateral;
   s.shadows = c.noise.shadows;
   return s;
+}
+
+std::vector<render::PosedMesh> PosedMeshes(const physics::World& world) {
+  std::vector<render::PosedMesh> meshes;
+  for (const auto& b : world.VisualBodies()) meshes.push_back({b.mesh, b.X_WM, b.rgb});
+  return meshes;
+}
+
+CameraPlacement PlaceCameraInCell(const scene::Scene& scene, const scene::Layout& layout,
+                                  const Pose& X_WC, bool with_arm) {
+  CameraPlacement out;
+  if (!with_arm) {
+    out.world = std::make_unique<physics::World>(scene, layout);
+    out.note = "the arm is left out: the camera stands free";
+    return out;
+  }
+  const robot::RobotModel arm = robot::LoadUrdf(scene.arm_urdf);
+  const robot::RobotModel gripper = robot::LoadUrdf(scene.gripper_urdf);
+  const robot::Ur10Kinematics kin;
+  const Pose X_BF = scene.X_WR.inverse() * X_WC * scene.camera.X_FC.inverse();
+  robot::JointVector home;
+  home << 0.0, -M_PI / 2, M_PI / 2, -M_PI / 2, -M_PI / 2, 0.0;
+  const std::optional<robot::JointVector> q = kin.InverseNearest(X_BF, home);
+  if (!q) {
+    out.world = std::make_unique<physics::World>(scene, layout);
+    out.note = "no UR10 IK solution within the joint limits for this camera pose: the arm is "
+               "left out, the camera stands free";
+    return out;
+  }
+  out.world = std::make_unique<physics::World>(scene, layout, &arm, &gripper);
+  const std::vector<int>& joints = out.world->arm_joints();
+  for (int k = 0; k < 6 && k < static_cast<int>(joints.size()); ++k)
+    out.world->ResetJointPosition(joints[k], (*q)[k]);
+  int flange = out.world->FindLink("flange");
+  if (flange < 0) flange = out.world->FindLink("tool0");
+  const double err =
+      flange < 0 ? -1.0
+                 : ((out.world->LinkPose(flange) * scene.camera.X_FC).translation() -
+                    X_WC.translation()).norm();
+  out.arm_placed = true;
+  out.q = *q;
+  std::ostringstream note;
+  note << "the arm is placed by IK (q = "
+       << q->transpose().format(Eigen::IOFormat(4, 0, ", ", "")) << " rad; camera "
+       << err * 1e3 << " mm from the asked pose), gripper on the flange";
+  out.note = note.str();
+  return out;
 }
 
 SimCamera::SimCamera(physics::World& world, const scene::CameraSpec& camera, Rng rng,
@@ -77,7 +128,7 @@ DepthFrame SimCamera::DoCapture() {
     if (std::find(rendered_.begin(), rendered_.end(), b.mesh) == rendered_.end())
       rendered_.push_back(b.mesh);
   }
-  last_view_ = renderer_->Render(meshes, TrueCameraPose(), camera_.K, /*with_colour=*/true);
+  renderer_->RenderInto(meshes, TrueCameraPose(), camera_.K, /*with_colour=*/true, &last_view_);
   DepthFrame frame = model_.Apply(last_view_, rng_);
   frame.timestamp_us = static_cast<int64_t>(std::llround(world_.time_s() * 1e6));
   return frame;

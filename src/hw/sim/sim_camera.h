@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "common/rng.h"
@@ -12,12 +13,31 @@
 #include "physics/world.h"
 #include "render/renderer.h"
 #include "render/sensor_model.h"
+#include "robot/joint_trajectory.h"
+#include "robot/robot_model.h"
+#include "scene/layout.h"
 #include "scene/scene.h"
 
 namespace kittwin::hw::sim {
 
 /// The sensor model settings of a scene's camera (range, baseline, noise switches).
 render::SensorSpec SensorSpecFromCamera(const scene::CameraSpec& camera);
+
+/// A physics world of scene + layout in which the arm (from scene.arm_urdf, gripper_urdf) is
+/// placed by the UR10's analytic IK (nearest the usual tool-down home) so that the flange carries
+/// the camera to X_WC; without the arm when `with_arm` is false or no IK solution exists.
+/// What `kittwin render`, the golden images and the render benchmark show.
+struct CameraPlacement {
+  std::unique_ptr<physics::World> world;
+  bool arm_placed = false;
+  robot::JointVector q = robot::JointVector::Zero();
+  std::string note;  // one line for people: how the arm was placed, or why not
+};
+CameraPlacement PlaceCameraInCell(const scene::Scene& scene, const scene::Layout& layout,
+                                  const Pose& X_WC, bool with_arm);
+
+/// The world's visual bodies as the renderer's posed meshes (valid while the world lives).
+std::vector<render::PosedMesh> PosedMeshes(const physics::World& world);
 
 struct SimCameraOptions {
   render::RenderOptions render;
