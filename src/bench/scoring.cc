@@ -1,0 +1,51 @@
+#include "bench/scoring.h"
+
+#include <cmath>
+
+#include "geometry/polygon_ops.h"
+
+namespace kittwin::bench {
+
+namespace {
+double Yaw(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
+}  // namespace
+
+PocketScore ScoreInPocket(const scene::PartSpec& part, const Pose& X_WP,
+                          const scene::Pocket& pocket, const Pose& X_WH) {
+  PocketScore s;
+  const Pose X_HP = X_WH.inverse() * X_WP;  // actual
+  bool inside = true;
+  for (const Eigen::Vector2d& c : part.footprint.outer) {
+    const Eigen::Vector3d p_H = X_HP * Eigen::Vector3d(c.x(), c.y(), 0.0);
+    if (!geometry::Contains(pocket.outline, p_H.head<2>()) || p_H.z() > 0.0) inside = false;
+  }
+  s.fully_inside = inside;
+  s.height_in_pocket_m = X_HP.translation().z();
+  const Pose ideal = pocket.X_HP;
+  s.position_error_m = (X_HP.translation().head<2>() - ideal.translation().head<2>()).norm();
+  const double yaw = std::remainder(Yaw(X_HP.linear()) - Yaw(ideal.linear()), 2 * M_PI);
+  s.angle_error_rad = part.rotationally_symmetric ? 0.0 : yaw;
+  // The same yaw, centred where a seated part sits.
+  const Eigen::Rotation2Dd R(Yaw(ideal.linear()) + yaw);
+  bool fits = true;
+  for (const Eigen::Vector2d& c : part.footprint.outer) {
+    if (!geometry::Contains(pocket.outline, ideal.translation().head<2>() + R * c)) fits = false;
+  }
+  s.fits_at_this_yaw = fits;
+  return s;
+}
+
+FailureCause ClassifyAttempt(bool match_correct, const std::string& task_status,
+                             const PocketScore& score) {
+  if (match_correct && score.fully_inside) return FailureCause::kNone;
+  if (task_status == "planner") return FailureCause::kPlanner;
+  if (!match_correct) return FailureCause::kMismatch;
+  if (task_status == "grasp_lost") return FailureCause::kGraspLost;
+  if (task_status != "placed") return FailureCause::kOther;
+  // Released, but nowhere near its pocket: it was lost on the way.
+  if (score.position_error_m > 0.02) return FailureCause::kGraspLost;
+  if (!score.fits_at_this_yaw) return FailureCause::kAngle;
+  return FailureCause::kPosition;
+}
+
+}  // namespace kittwin::bench

@@ -1,0 +1,31 @@
+// Scoring of one attempt against the simulator's truth, the paper's way: the part counts as placed
+// only if it is in its own pocket with every footprint corner inside the pocket outline and below
+// the box top. Failure causes in order: broken, planner, mismatch, grasp_lost (not in the pocket
+// region at all), angle (would not fit at its final yaw even centred), position, other.
+#pragma once
+
+#include "bench/attempt_record.h"
+#include "common/pose.h"
+#include "scene/scene.h"
+
+namespace kittwin::bench {
+
+struct PocketScore {
+  bool fully_inside = false;
+  double position_error_m = 0;  // part origin vs where a seated part sits (X_WH * X_HP), xy
+  double angle_error_rad = 0;   // yaw of the part relative to the seated pose, wrapped; 0 if round
+  bool fits_at_this_yaw = false;  // centred at the seated position, would every corner be inside?
+  double height_in_pocket_m = 0;  // part bottom relative to the box top (< 0: in the pocket)
+};
+
+/// `X_WP` the part's true pose, `X_WH` its pocket's, `pocket` the pocket spec.
+PocketScore ScoreInPocket(const scene::PartSpec& part, const Pose& X_WP,
+                          const scene::Pocket& pocket, const Pose& X_WH);
+
+/// What the task said (its AttemptStatus name: placed, no_hole, not_seen, planner, grasp_lost,
+/// arm_stopped) + whether the hole was the right one + truth -> cause. A part that ends fully in
+/// its own pocket is a success whatever the task reported.
+FailureCause ClassifyAttempt(bool match_correct, const std::string& task_status,
+                             const PocketScore& score);
+
+}  // namespace kittwin::bench
