@@ -37,6 +37,14 @@ if(TARGET kittwin_hw_real)
                    DEPS kittwin_hw_real LABELS integration)
 endif()
 
+# The twin behind the peers (HW): the real backends' protocols against hw/sim.
+if(TARGET kittwin_hw_real AND TARGET kittwin_hw_sim AND TARGET kittwin_scene)
+  add_library(kittwin_hw_test_sim_peers STATIC peers/sim_backed_models.cc)
+  target_link_libraries(kittwin_hw_test_sim_peers PUBLIC kittwin_hw_test_peers kittwin_hw_sim)
+  kittwin_add_test(real_twin_behind_peers_test SOURCES real_twin_behind_peers_test.cc
+                   DEPS kittwin_hw_test_sim_peers kittwin_scene LABELS integration)
+endif()
+
 # Replayed recordings (HW).
 if(TARGET kittwin_hw_replay)
   kittwin_add_test(replay_replay_camera_test SOURCES replay_replay_camera_test.cc

@@ -141,7 +141,8 @@ void RobotiqGripperPeer::Loop() {
   auto last = Clock::now();
   auto step_model = [&] {
     const auto now = Clock::now();
-    double elapsed = std::chrono::duration<double>(now - last).count();
+    double elapsed = std::min(options_.max_elapsed_per_request_s,
+                              std::chrono::duration<double>(now - last).count());
     last = now;
     robotiq::Registers regs{};
     std::copy(map->tab_registers, map->tab_registers + robotiq::kNumRegisters, regs.begin());

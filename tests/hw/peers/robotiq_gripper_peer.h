@@ -46,7 +46,8 @@ class SimpleGripperModel : public GripperModel {
 
 struct GripperPeerOptions {
   SimpleGripperModel::Options simple;
-  std::shared_ptr<GripperModel> model;  // null: SimpleGripperModel(simple)
+  std::shared_ptr<GripperModel> model;     // null: SimpleGripperModel(simple)
+  double max_elapsed_per_request_s = 1e9;  // caps the model time advanced per request
 };
 
 class RobotiqGripperPeer {

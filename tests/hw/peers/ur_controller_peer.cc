@@ -15,7 +15,7 @@ using real::rtde::PackageType;
 namespace rtde = real::rtde;
 using SteadyClock = std::chrono::steady_clock;
 
-void KinematicArmModel::Step(double dt, const robot::JointVector* target) {
+void KinematicArmModel::Step(double dt, const robot::JointVector* target, bool) {
   if (!target) {
     qd_.setZero();
     return;
@@ -161,12 +161,12 @@ void UrControllerPeer::Tick(double dt) {
   time_s_ += dt;
   ArmModel& model = *options_.model;
   if (!program_running_ || safety_mode_ != 1 || robot_mode_ != 7) {
-    model.Step(dt, nullptr);
+    model.Step(dt, nullptr, false);
     return;
   }
   if (start_delay_ticks_ > 0) {
     if (--start_delay_ticks_ > 0) {
-      model.Step(dt, nullptr);
+      model.Step(dt, nullptr, false);
       return;
     }
     runtime_state_ = 2;
@@ -199,11 +199,11 @@ void UrControllerPeer::Tick(double dt) {
         stale_s_ = 0;
         ++setpoints_;
       } else if (in_int_[27] == 1) {
-        if ((model.q() - stream_target_).cwiseAbs().maxCoeff() < 0.005) {
+        if (!model.busy() && (model.q() - stream_target_).cwiseAbs().maxCoeff() < 0.005) {
           end_stream(0);
         } else {
           settle_s_ += dt;
-          if (settle_s_ > 2.0) end_stream(4);
+          if (settle_s_ > options_.settle_timeout_s) end_stream(4);
         }
       } else {
         stale_s_ += dt;
@@ -237,7 +237,7 @@ void UrControllerPeer::Tick(double dt) {
       }
     }
   }
-  model.Step(dt, target);
+  model.Step(dt, target, streaming_ && in_int_[27] == 1);
 }
 
 void UrControllerPeer::Serve(real::TcpSocket& c) {

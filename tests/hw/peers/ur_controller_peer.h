@@ -26,9 +26,12 @@ class ArmModel {
  public:
   virtual ~ArmModel() = default;
   /// Advances dt seconds toward `target` (servoj) or holds still (`target` null: stopped).
-  virtual void Step(double dt, const robot::JointVector* target) = 0;
+  /// `last_setpoint`: the host marked `target` as the last setpoint of the stream.
+  virtual void Step(double dt, const robot::JointVector* target, bool last_setpoint) = 0;
   virtual robot::JointVector q() const = 0;
   virtual robot::JointVector qd() const = 0;
+  /// True while the model is still executing what it was given (the program waits for it).
+  virtual bool busy() const { return false; }
 };
 
 /// Follows servoj targets at up to max_speed rad/s per joint; stops at once when told.
@@ -36,7 +39,7 @@ class KinematicArmModel : public ArmModel {
  public:
   explicit KinematicArmModel(const robot::JointVector& q0, double max_speed_rad_s = 3.0)
       : q_(q0), max_speed_(max_speed_rad_s) {}
-  void Step(double dt, const robot::JointVector* target) override;
+  void Step(double dt, const robot::JointVector* target, bool last_setpoint) override;
   robot::JointVector q() const override { return q_; }
   robot::JointVector qd() const override { return qd_; }
 
@@ -57,6 +60,7 @@ struct UrPeerOptions {
   Fault fault = Fault::kNone;
   int fault_after_setpoints = 20;  // streamed setpoints before the fault strikes
   double slow_packet_delay_s = 0.4;
+  double settle_timeout_s = 2.0;  // after the last setpoint, as kittwin_control's 2 s
   robot::JointVector q0 = robot::JointVector::Zero();
   std::shared_ptr<ArmModel> model;  // null: a KinematicArmModel at q0
 };
