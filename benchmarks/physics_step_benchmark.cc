@@ -22,16 +22,18 @@ const scene::Scene& Scene() {
   return s;
 }
 
-// All parts laid out on the table (first part at a known pose), box placed.
+// A layout of the scene (SampleLayout with the scene's seed); with `all_parts` false only part 0.
+scene::Layout BenchLayout() {
+  const scene::Scene& s = Scene();
+  Rng rng(s.seed);
+  return scene::SampleLayout(s, rng);
+}
+
 std::unique_ptr<hw::sim::SimCell> MakeCell(bool all_parts) {
   const scene::Scene& s = Scene();
-  scene::Layout layout = physics::testing::ParkedLayout(s, physics::testing::BoxPose(s));
-  for (size_t i = 0; i < s.parts.size(); ++i)
-    layout.X_WP[i] = PoseFromXyzRpy(0.45 + 0.13 * (i % 3), 0.35 + 0.13 * (i / 3), s.table_top_z(), 0, 0, 0.2 * i);
-  layout.X_WP[0] = PoseFromXyzRpy(0.65, -0.25, s.table_top_z(), 0, 0, 0.4);
   physics::WorldOptions o = physics::WorldOptions::FromParams(s.physics);
   if (!all_parts) o.only_parts = {0};
-  return std::make_unique<hw::sim::SimCell>(s, layout, hw::sim::testing::ArmModel(),
+  return std::make_unique<hw::sim::SimCell>(s, BenchLayout(), hw::sim::testing::ArmModel(),
                                             hw::sim::testing::GripperModel(), o);
 }
 
@@ -56,8 +58,11 @@ Grasp GraspPart0(bool all_parts) {
   g.X_WR = g.cell->world().LinkPose(0);
   const scene::Scene& s = Scene();
   const auto axes = geometry::ComputePrincipalAxes(s.parts[0].footprint);
-  const double dir = 0.4 + axes.major_angle_rad + M_PI / 2;
-  Pose X_above = DownTool(Eigen::Vector3d(0.65, -0.25, s.table_top_z() + 0.3), dir);
+  const Pose X_WP = BenchLayout().X_WP[0];
+  const double yaw = std::atan2(X_WP.linear()(1, 0), X_WP.linear()(0, 0));
+  const double dir = yaw + axes.major_angle_rad + M_PI / 2;
+  const Eigen::Vector3d c = X_WP * Eigen::Vector3d(axes.centroid.x(), axes.centroid.y(), 0);
+  Pose X_above = DownTool(Eigen::Vector3d(c.x(), c.y(), s.table_top_z() + 0.3), dir);
   std::optional<robot::JointVector> q;
   for (const auto& sol : g.kin.InverseAllTool(g.X_WR.inverse() * X_above, g.X_FT)) {
     bool above = true;

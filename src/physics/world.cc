@@ -86,6 +86,8 @@ WorldOptions WorldOptions::FromParams(const ParamSet& p) {
   o.robot_friction = p.Double("robot_friction", o.robot_friction, 0.0, 5.0);
   o.friction_anchors = p.Bool("friction_anchors", o.friction_anchors);
   o.allow_sleep = p.Bool("allow_sleep", o.allow_sleep);
+  o.joint_limits = p.Bool("joint_limits", o.joint_limits);
+  o.residual_threshold = p.Double("residual_threshold", o.residual_threshold, 0.0, 1.0);
   p.RejectUnknown();
   return o;
 }
@@ -139,6 +141,7 @@ struct World::Impl {
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;  // per World joint
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
+  std::vector<btMultiBodyJointLimitConstraint*> dof_limit;  // per World joint, may be null
   btAlignedObjectArray<btQuaternion> scratch_q;
   btAlignedObjectArray<btVector3> scratch_m;
   int64_t steps = 0;
@@ -382,8 +385,14 @@ void World::Impl::BuildRobot(const robot::RobotModel& arm, const robot::RobotMod
       mb->setBaseCollider(col.get());
     else
       mb->getLink(l.mb_link).m_collider = col.get();
-    world->addCollisionObject(col.get(), btBroadphaseProxy::DefaultFilter,
-                              btBroadphaseProxy::AllFilter);
+    if (l.mb_link < 0) {  // the fixed base is static: no contacts with the table each step
+      col->setCollisionFlags(col->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
+      world->addCollisionObject(col.get(), btBroadphaseProxy::StaticFilter,
+                                btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+    } else {
+      world->addCollisionObject(col.get(), btBroadphaseProxy::DefaultFilter,
+                                btBroadphaseProxy::AllFilter);
+    }
     colliders.push_back(std::move(col));
   }
   world->addMultiBody(mb);
@@ -398,13 +407,18 @@ void World::Impl::BuildRobot(const robot::RobotModel& arm, const robot::RobotMod
     world->addMultiBodyConstraint(m.get());
     motors.push_back(std::move(m));
     const double range = l.joint->upper - l.joint->lower;
-    if (l.joint->type != robot::Joint::Type::kContinuous && range > 0 && range < 2 * M_PI - 1e-6) {
+    // Each limit costs two solver rows every step; the gripper's servo targets stay in range.
+    if (options.joint_limits && l.joint->type != robot::Joint::Type::kContinuous && range > 0 &&
+        range < 2 * M_PI - 1e-6) {
       auto lim = std::make_unique<btMultiBodyJointLimitConstraint>(mb, l.mb_link, l.joint->lower,
                                                                     l.joint->upper);
       world->addMultiBodyConstraint(lim.get());
+      dof_limit.resize(j + 1, nullptr);
+      dof_limit[j] = lim.get();
       limits.push_back(std::move(lim));
     }
   }
+  dof_limit.resize(dof_link.size(), nullptr);
   UpdateKinematics();
 }
 
@@ -435,6 +449,7 @@ World::World(const scene::Scene& scene, const scene::Layout& layout, const robot
   si.m_solverMode = SOLVER_USE_WARMSTARTING | SOLVER_USE_2_FRICTION_DIRECTIONS |
                     SOLVER_USE_ARTICULATED_WARMSTARTING;
   si.m_timeStep = options.step_s;
+  si.m_leastSquaresResidualThreshold = options.residual_threshold;
 
   // Table: a box whose top face centre is X_WT (btBoxShape's margin lies inside the box).
   const Eigen::Vector3d tsize = scene.table.size_m;
@@ -548,7 +563,11 @@ bool World::PartFullyInPocket(int part, int pocket) const {
   for (const auto& c : impl_->footprints[part].outer) {
     const Eigen::Vector3d p_H = X_HP * Eigen::Vector3d(c.x(), c.y(), 0.0);
     if (!(p_H.z() < 0.0)) return false;
-    if (!geometry::Contains(outline, p_H.head<2>())) return false;
+    // Inside, or outside by no more than the margin: the hulls' edges are rounded by it, so a
+    // part's corner can sit that far into a rounded plate corner.
+    if (!geometry::Contains(outline, p_H.head<2>()) &&
+        geometry::DistanceToBoundary(outline, p_H.head<2>()) > impl_->options.margin_m)
+      return false;
   }
   return true;
 }
@@ -612,6 +631,18 @@ void World::SetJointMotor(int j, double q_target, double qd_target, double kp, d
   m->setPositionTarget(q_target, kp);
   m->setVelocityTarget(qd_target, kd);
   m->setMaxAppliedImpulse(max_effort_nm * impl_->options.step_s);
+}
+
+void World::SetJointLimits(int j, double lower, double upper) {
+  btMultiBodyJointLimitConstraint* lim = impl_->dof_limit.at(j);
+  if (!lim) return;
+  const robot::Joint& jt = joint(j);
+  if (lower > upper) {
+    lower = jt.lower;
+    upper = jt.upper;
+  }
+  lim->setLowerBound(std::max(lower, jt.lower));
+  lim->setUpperBound(std::min(upper, jt.upper));
 }
 
 void World::ResetJointPosition(int j, double q) {

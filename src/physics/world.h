@@ -41,6 +41,8 @@ struct WorldOptions {
   double robot_friction = 0.5;   // physics.robot_friction (arm links)
   bool friction_anchors = true;  // physics.friction_anchors
   bool allow_sleep = true;       // physics.allow_sleep: resting parts deactivate
+  bool joint_limits = true;      // physics.joint_limits: limit constraints on finite-range joints
+  double residual_threshold = 0.0;   // physics.residual_threshold: solver stops below it
   /// Parts to create (indices into scene.parts); empty = all. For tests of one part alone.
   std::vector<int> only_parts;
 
@@ -78,7 +80,8 @@ class World {
   Pose TrueBoxPose() const;           // X_WB
   Pose TruePocketPose(int pocket) const;  // X_WH
   /// The paper's criterion: every corner of the part's footprint lies inside the pocket's
-  /// outline (xy in H) and below the box's top face (z in H < 0).
+  /// outline (xy in H; outside by at most margin_m counts as inside: the collision edges are
+  /// rounded by the margin) and below the box's top face (z in H < 0).
   bool PartFullyInPocket(int part, int pocket) const;
   /// The pocket that `part` sits fully inside, or -1.
   int PocketOfPart(int part) const;
@@ -104,6 +107,9 @@ class World {
   /// kd * (qd_target - qd) + kp * (q_target - q) / step, with |torque| <= max_effort_nm.
   void SetJointMotor(int j, double q_target, double qd_target, double kp, double kd,
                      double max_effort_nm);
+  /// Moves joint j's position limits (a non-backdrivable drive ratchets its lower limit up).
+  /// Only joints the model gives a finite range; the model's range when lower > upper.
+  void SetJointLimits(int j, double lower, double upper);
   /// Sets a joint's position with zero velocity (initial state, tests). Never use it on a
   /// joint that holds a part: grasps hold by contact only.
   void ResetJointPosition(int j, double q);

@@ -148,6 +148,8 @@ double FingerReach() {
   return reach;
 }
 
+const double kCarryAccel = getenv("KITTWIN_CARRY_A") ? atof(getenv("KITTWIN_CARRY_A")) : 4.0;
+
 GraspResult GraspAndCarry(const scene::Scene& s, int i) {
   GraspResult r;
   const double yaw = 0.4;
@@ -195,9 +197,16 @@ GraspResult GraspAndCarry(const scene::Scene& s, int i) {
   Pose X_lift = X_grasp;
   X_lift.translation().z() += 0.2;
   if (!rig.MoveTo(X_lift, 0.5, 2.0).ok()) return r;
+  if (getenv("KITTWIN_DEBUG_GRASP")) {
+    const Pose X = rig.Tool().inverse() * w.TruePartPose(i);
+    const Eigen::Vector3d d = (X.translation() - X_TP1.translation()) * 1e3;
+    std::printf("  after lift: slip (%.2f %.2f %.2f) %.3f mm %.3f deg\n", d.x(), d.y(), d.z(),
+                (X.translation() - X_TP1.translation()).norm() * 1e3,
+                AngleBetween(X.linear(), X_TP1.linear()) * 180 / M_PI);
+  }
   Pose X_carry = X_lift;
   X_carry.translation() += 0.5 * Eigen::Vector3d(-std::sin(0.0), 1.0, 0.0);
-  if (!rig.MoveTo(X_carry, 1.0, 4.0).ok()) return r;
+  if (!rig.MoveTo(X_carry, 1.0, kCarryAccel).ok()) return r;
   rig.cell->clock().Sleep(0.5);
   const Pose X_TP2 = rig.Tool().inverse() * w.TruePartPose(i);
   r.carry_mm = (X_TP2.translation() - X_TP1.translation()).norm() * 1e3;

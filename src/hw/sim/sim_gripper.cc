@@ -79,7 +79,6 @@ std::array<double, 3> SimGripper::Targets(const Finger& F) const {
 void SimGripper::Servo(double /*t*/) {
   const double force_n =
       options_.min_force_n + (options_.max_force_n - options_.min_force_n) * force_ / 255.0;
-  const double torque = force_n * options_.lever_m;
   const double dt = clock_.step_s();
   const double speed_m_s =
       options_.min_speed_m_s + (options_.max_speed_m_s - options_.min_speed_m_s) * speed_ / 255.0;
@@ -129,12 +128,26 @@ void SimGripper::Servo(double /*t*/) {
     }
     const auto targets = Targets(F);
     const bool squeeze_all = options_.squeeze_whole_finger && F.dt == 2;
+    // The drive is a worm gear: a finger stopped by contact cannot be pushed open. Its joints'
+    // lower limits ratchet up to where they are; opening releases them.
+    for (int k = 0; k < 3; ++k) {
+      if (options_.non_backdrivable && F.dt == 2) {
+        const double q = world_.JointPosition(F.joint[k]);
+        F.ratchet[k] = F.ratchet_on[k] ? std::max(F.ratchet[k], q) : q;
+        F.ratchet_on[k] = true;
+        world_.SetJointLimits(F.joint[k], F.ratchet[k], 1e9);
+      } else if (F.ratchet_on[k]) {
+        F.ratchet_on[k] = false;
+        world_.SetJointLimits(F.joint[k], 1.0, 0.0);
+      }
+    }
     for (int k = 0; k < 3; ++k) {
       if ((F.locked[k] || squeeze_all) && F.dt != 3) {
         // Squeeze: a velocity servo toward closing, saturated at the grip torque.
-        world_.SetJointMotor(F.joint[k], 0.0, 0.5, 0.0, 1.0, torque);
+        world_.SetJointMotor(F.joint[k], 0.0, 0.5, 0.0, 1.0, force_n * options_.lever_m[k]);
       } else {
-        world_.SetJointMotor(F.joint[k], targets[k], 0.0, options_.kp, 1.0, torque);
+        world_.SetJointMotor(F.joint[k], targets[k], 0.0, options_.kp, 1.0,
+                            force_n * options_.lever_m[k]);
       }
     }
   }

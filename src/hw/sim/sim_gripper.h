@@ -16,7 +16,9 @@ namespace kittwin::hw::sim {
 
 struct SimGripperOptions {
   double kp = 0.3;                 // finger position servo, fraction of error per step
-  double lever_m = 0.05;           // phalanx force = torque / lever
+  // Joint torque = grip force x lever: the distance from each joint to the fingertip pad
+  // (proximal, middle, distal), so that every joint can carry the commanded fingertip force.
+  std::array<double, 3> lever_m{0.10, 0.065, 0.03};
   double min_force_n = 15.0;       // force 0 (data sheet 15-60 N)
   double max_force_n = 60.0;       // force 255
   double min_speed_m_s = 0.022;    // speed 0 (data sheet 22-110 mm/s)
@@ -29,6 +31,8 @@ struct SimGripperOptions {
   /// Once a finger is stopped by contact its actuator keeps driving every phalanx with the
   /// grip torque (the linkage pushes the whole finger), not only the stopped one.
   bool squeeze_whole_finger = false;
+  /// A finger stopped by contact cannot be pushed open (the real drive is a worm gear).
+  bool non_backdrivable = false;
 };
 
 class SimGripper : public Gripper {
@@ -57,6 +61,8 @@ class SimGripper : public Gripper {
     std::array<bool, 3> locked{};
     std::array<double, 3> lock_angle{};
     std::array<double, 3> lock_g{};  // actuator position at which each phalanx stopped
+    std::array<double, 3> ratchet{};
+    std::array<bool, 3> ratchet_on{};
     uint8_t dt = 3;              // gDT: 0 moving, 2 contact closing, 1 contact opening, 3 at target
   };
   void Servo(double t);
