@@ -94,3 +94,8 @@ if(KITTWIN_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(benchmarks)
 endif()
+
+# libFuzzer targets (clang): cmake -DKITTWIN_FUZZ=ON, see fuzz/CMakeLists.txt.
+if(KITTWIN_FUZZ)
+  add_subdirectory(fuzz)
+endif()
