@@ -80,9 +80,10 @@ vision:
   expected_gap_m: 0.00225 # clearance per side the box gives (cell description)
 
 strategy:
-  global_matching: false  # paper: greedy matching
-  robust_icp: false       # paper: one ICP from the identity
-  max_grasps: 2           # paper: grasp, measure the shift, grasp again
+  paper:                  # keys for --strategy paper only (improved: docs/benchmark.md)
+    global_matching: false  # paper: greedy matching
+    robust_icp: false       # paper: one ICP from the identity
+    max_grasps: 2           # paper: grasp, measure the shift, grasp again
   close_look_height_m: 0.62
 
 planning:

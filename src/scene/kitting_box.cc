@@ -195,6 +195,10 @@ BoxSpec MakeKittingBox(const std::vector<PartSpec>& parts, const BoxOptions& o) 
     }
   }
 
+  // Plate sizes in whole 0.01 mm, so the rim lies on Clipper's grid (pieces stay inside it).
+  best.width = std::ceil(best.width * 1e5 - 1e-6) / 1e5;
+  best.height = std::ceil(best.height * 1e5 - 1e-6) / 1e5;
+
   BoxSpec box;
   box.clearance_m = o.clearance_m;
   box.depth_fraction = o.depth_fraction;

@@ -37,21 +37,15 @@ void CheckSymmetry(const PartSpec& part, const std::string& context) {
 }  // namespace
 
 double RoundnessError(const Polygon& footprint) {
+  // Farthest vertex minus nearest boundary point, from the centroid, for every ring.
   const Eigen::Vector2d c = geometry::Centroid(footprint);
-  double lo = 1e300, hi = 0;
-  for (const auto& p : footprint.outer) {
-    const double r = (p - c).norm();
-    lo = std::min(lo, r), hi = std::max(hi, r);
-  }
-  double err = hi - lo;
-  for (const auto& h : footprint.holes) {
-    double hlo = 1e300, hhi = 0;
-    for (const auto& p : h) {
-      const double r = (p - c).norm();
-      hlo = std::min(hlo, r), hhi = std::max(hhi, r);
-    }
-    err = std::max(err, hhi - hlo);
-  }
+  auto spread = [&](const geometry::Ring& ring) {
+    double hi = 0;
+    for (const auto& p : ring) hi = std::max(hi, (p - c).norm());
+    return hi - geometry::DistanceToBoundary(Polygon{ring, {}}, c);
+  };
+  double err = spread(footprint.outer);
+  for (const auto& h : footprint.holes) err = std::max(err, spread(h));
   return err;
 }
 

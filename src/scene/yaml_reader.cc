@@ -102,12 +102,41 @@ bool YamlReader::Has(const std::string& key) const {
 
 void YamlReader::Touch(const std::string& key) const { read_->insert(key); }
 
+namespace {
+size_t EditDistance(const std::string& a, const std::string& b) {
+  std::vector<size_t> d(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) d[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t prev = d[0];
+    d[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t cur = d[j];
+      d[j] = std::min({d[j] + 1, d[j - 1] + 1, prev + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      prev = cur;
+    }
+  }
+  return d[b.size()];
+}
+}  // namespace
+
 YAML::Node YamlReader::Get(const std::string& key) const {
   read_->insert(key);
-  const YAML::Node n = node_[key];
+  const YAML::Node n = node_.IsMap() ? node_[key] : YAML::Node();
   if (!n.IsDefined()) {
+    std::string hint;
+    if (node_.IsMap()) {
+      for (auto it = node_.begin(); it != node_.end(); ++it) {
+        const std::string k = it->first.as<std::string>();
+        if (!read_->count(k) && EditDistance(k, key) <= 2) {
+          hint = " (found unknown key '" + k + "' at line " +
+                 std::to_string(it->first.Mark().line + 1) + " with value '" +
+                 ValueText(it->second) + "': misspelt?)";
+          break;
+        }
+      }
+    }
     throw InputError(Where() + ": " + (path_.empty() ? std::string("(top level)") : path_) +
-                     ": required key '" + key + "' is missing");
+                     ": required key '" + key + "' is missing" + hint);
   }
   return n;
 }

@@ -1,0 +1,10 @@
+kittwin_add_test(yaml_reader_test SOURCES yaml_reader_test.cc DEPS kittwin_scene)
+kittwin_add_test(parts_test SOURCES parts_test.cc DEPS kittwin_scene)
+kittwin_add_test(kitting_box_test SOURCES kitting_box_test.cc DEPS kittwin_scene)
+kittwin_add_test(scene_test SOURCES scene_test.cc DEPS kittwin_scene)
+kittwin_add_test(layout_test SOURCES layout_test.cc DEPS kittwin_scene)
+# Broken scenes: LoadScene's messages, and `kittwin validate` exiting 2 (needs the program).
+kittwin_add_test(broken_scenes_test SOURCES broken_scenes_test.cc DEPS kittwin_scene)
+if(TARGET kittwin)
+  add_dependencies(broken_scenes_test kittwin)
+endif()
