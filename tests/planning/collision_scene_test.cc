@@ -37,6 +37,20 @@ TEST(CollisionSceneTest, StretchedArmIntoTheTableCollides) {
   EXPECT_TRUE(table) << Describe(pairs);
 }
 
+TEST(CollisionSceneTest, GripperBoxesAgainstTheTableBox) {
+  TestCell cell;
+  auto scene = cell.MakeScene(false);
+  // Open fingertips reach ~0.067 m beyond the tool point (F z 0.224 vs 0.1575), padded 5 mm.
+  const auto high = cell.kin.InverseNearest(cell.Flange(cell.ToolDown(0.6, -0.4, 0.10, 0)), cell.home);
+  const auto low = cell.kin.InverseNearest(cell.Flange(cell.ToolDown(0.6, -0.4, 0.06, 0)), cell.home);
+  ASSERT_TRUE(high && low);
+  EXPECT_TRUE(scene->IsValid(*high)) << Describe(scene->Collisions(*high));
+  EXPECT_FALSE(scene->IsValid(*low));
+  const auto pairs = scene->Collisions(*low);
+  ASSERT_EQ(pairs.size(), 1u) << Describe(pairs);
+  EXPECT_EQ(pairs[0], std::make_pair(std::string("gripper"), std::string("table")));
+}
+
 TEST(CollisionSceneTest, FoldedElbowSelfCollides) {
   TestCell cell;
   auto scene = cell.MakeScene(false);
