@@ -65,6 +65,47 @@ Eigen::Matrix3d PrincipalFrame(const Eigen::Matrix3d& inertia, Eigen::Vector3d* 
   return V;
 }
 
+// The kitting box's collision prisms: the scene's partition of the plate (slab and the plate
+// around the pockets), but under each shallower pocket ONE convex filler (the outline's hull,
+// unless it would reach into a deeper pocket) instead of the partition's many small fillers, on
+// whose slivers parts sank 1.5 mm.
+std::vector<geometry::ConvexPrism> BoxPrisms(const scene::BoxSpec& box) {
+  std::vector<geometry::ConvexPrism> out;
+  const double top = box.size_m.z();
+  double max_depth = 0.0;
+  for (const auto& p : box.pockets) max_depth = std::max(max_depth, p.depth_m);
+  const double floor_z = top - max_depth;
+  for (const auto& piece : box.pieces)  // keep the slab and everything that reaches the top
+    if (piece.z_min < 1e-9 || piece.z_max > top - 1e-9) out.push_back(piece);
+  std::vector<geometry::Polygon> outlines;
+  for (const auto& p : box.pockets) {
+    Eigen::Isometry2d X = Eigen::Isometry2d::Identity();
+    X.linear() = p.X_BH.linear().topLeftCorner<2, 2>();
+    X.translation() = p.X_BH.translation().head<2>();
+    outlines.push_back(geometry::Transformed(p.outline, X));
+  }
+  for (size_t k = 0; k < box.pockets.size(); ++k) {
+    const double zf = top - box.pockets[k].depth_m;
+    if (zf > floor_z + 1e-9) {
+      // One convex filler (the outline's hull) unless it would reach into a deeper pocket; the
+      // floor then is one face, not the top of many slivers (parts sank 1.5 mm into those).
+      geometry::Polygon hull;
+      hull.outer = geometry::ConvexHull(outlines[k].outer);
+      bool clear = true;
+      for (size_t j = 0; j < outlines.size() && clear; ++j) {
+        if (j == k || box.pockets[j].depth_m <= box.pockets[k].depth_m) continue;
+        for (const auto& x : geometry::Intersection({hull}, {outlines[j]}))
+          if (geometry::Area(x) > 1e-10) clear = false;
+      }
+      if (clear)
+        out.push_back({hull.outer, floor_z, zf});
+      else
+        for (const auto& piece : geometry::ConvexPieces(outlines[k])) out.push_back({piece, floor_z, zf});
+    }
+  }
+  return out;
+}
+
 constexpr int kTagTable = -2;
 constexpr int kTagBox = -3;
 
@@ -87,6 +128,7 @@ WorldOptions WorldOptions::FromParams(const ParamSet& p) {
   o.friction_anchors = p.Bool("friction_anchors", o.friction_anchors);
   o.allow_sleep = p.Bool("allow_sleep", o.allow_sleep);
   o.joint_limits = p.Bool("joint_limits", o.joint_limits);
+  o.box_hull_fillers = p.Bool("box_hull_fillers", o.box_hull_fillers);
   o.residual_threshold = p.Double("residual_threshold", o.residual_threshold, 0.0, 1.0);
   p.RejectUnknown();
   return o;
@@ -468,7 +510,9 @@ World::World(const scene::Scene& scene, const scene::Layout& layout, const robot
   I.box_mesh = scene.box.mesh;
   I.box_top_z = scene.box.size_m.z();
   if (!scene.box.pieces.empty()) {
-    btCompoundShape* c = I.PrismCompound(scene.box.pieces, Pose::Identity());
+    const std::vector<geometry::ConvexPrism> pieces =
+        options.box_hull_fillers ? BoxPrisms(scene.box) : scene.box.pieces;
+    btCompoundShape* c = I.PrismCompound(pieces, Pose::Identity());
     I.box = I.AddStatic(c, I.X_WB, options.box_friction, kTagBox);
   }
   // Parts: dynamic compounds in their principal frame at the centre of mass.

@@ -41,6 +41,9 @@ struct WorldOptions {
   double robot_friction = 0.5;   // physics.robot_friction (arm links)
   bool friction_anchors = true;  // physics.friction_anchors
   bool allow_sleep = true;       // physics.allow_sleep: resting parts deactivate
+  /// physics.box_hull_fillers: under each shallower pocket one convex filler prism instead of
+  /// the scene's partition of it (parts sank 1.5 mm into those slivers).
+  bool box_hull_fillers = true;
   bool joint_limits = true;      // physics.joint_limits: limit constraints on finite-range joints
   double residual_threshold = 0.0;   // physics.residual_threshold: solver stops below it
   /// Parts to create (indices into scene.parts); empty = all. For tests of one part alone.
