@@ -43,6 +43,10 @@ if(TARGET kittwin_hw_real AND TARGET kittwin_hw_sim AND TARGET kittwin_scene)
   target_link_libraries(kittwin_hw_test_sim_peers PUBLIC kittwin_hw_test_peers kittwin_hw_sim)
   kittwin_add_test(real_twin_behind_peers_test SOURCES real_twin_behind_peers_test.cc
                    DEPS kittwin_hw_test_sim_peers kittwin_scene LABELS integration)
+  if(TARGET kittwin_task AND TARGET kittwin_bench)
+    kittwin_add_test(real_rehearsal_test SOURCES real_rehearsal_test.cc
+                     DEPS kittwin_hw_test_sim_peers kittwin_task kittwin_bench LABELS integration)
+  endif()
 endif()
 
 # Replayed recordings (HW).
