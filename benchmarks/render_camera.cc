@@ -42,8 +42,8 @@ Renderer& SharedRenderer() {
 
 void Counters(benchmark::State& state, const testing::CellView& v) {
   state.counters["triangles"] = v.triangles;
-  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()),
-                                             benchmark::Counter::kIsRate);
+  state.counters["fps"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 void BM_RenderAndReadBack(benchmark::State& state, const char* view, bool colour) {

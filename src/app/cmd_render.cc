@@ -57,7 +57,8 @@ Pose ParseCameraPose(const std::string& text) {
 int Run(const RenderArgs& a) {
   const scene::Scene scene = scene::LoadScene(a.scene);
   if (a.view.empty() == a.camera_pose.empty())
-    throw InputError("render: give exactly one of --view NAME or --camera-pose x,y,z,roll,pitch,yaw");
+    throw InputError(
+        "render: give exactly one of --view NAME or --camera-pose x,y,z,roll,pitch,yaw");
   Pose X_WC;
   std::string where;
   if (!a.view.empty()) {
@@ -112,7 +113,8 @@ int Run(const RenderArgs& a) {
     truth.pockets.push_back({pocket.part, layout.X_WB * pocket.X_BH});
   render::WriteFrame(a.out, frame);
   render::WriteTruth(a.out, truth);
-  if (a.preview) render::WriteDepthPreview(std::filesystem::path(a.out) / "depth_preview.png", frame.frame);
+  if (a.preview)
+    render::WriteDepthPreview(std::filesystem::path(a.out) / "depth_preview.png", frame.frame);
 
   size_t valid = 0;
   for (uint16_t d : frame.frame.depth_mm) valid += d != 0;

@@ -72,18 +72,20 @@ void WriteFrame(const std::filesystem::path& dir, const PosedFrame& pf) {
     cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
     WritePng(dir / "color.png", bgr);
   }
-  nlohmann::json cam = {{"width", W},       {"height", H},          {"fx", f.K.fx},
-                        {"fy", f.K.fy},     {"cx", f.K.cx},         {"cy", f.K.cy},
-                        {"depth_unit_m", 0.001}, {"X_WC", PoseJson(pf.X_WC)}};
+  nlohmann::json cam = {
+      {"width", W},   {"height", H},  {"fx", f.K.fx},          {"fy", f.K.fy},
+      {"cx", f.K.cx}, {"cy", f.K.cy}, {"depth_unit_m", 0.001}, {"X_WC", PoseJson(pf.X_WC)}};
   WriteFileAtomic(dir / "camera.json", cam.dump(2) + "\n");
 
   std::vector<Eigen::Vector3d> pts;
   std::vector<std::array<uint8_t, 3>> cols;
   FrameToCloud(pf, &pts, &cols);
-  std::string ply = "ply\nformat binary_little_endian 1.0\ncomment kittwin frame, world frame, m\n"
-                    "element vertex " + std::to_string(pts.size()) +
-                    "\nproperty float x\nproperty float y\nproperty float z\n"
-                    "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n";
+  std::string ply =
+      "ply\nformat binary_little_endian 1.0\ncomment kittwin frame, world frame, m\n"
+      "element vertex " +
+      std::to_string(pts.size()) +
+      "\nproperty float x\nproperty float y\nproperty float z\n"
+      "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n";
   const size_t header = ply.size();
   ply.resize(header + pts.size() * 15);
   char* p = ply.data() + header;

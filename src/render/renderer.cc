@@ -3,9 +3,9 @@
 #define GL_GLEXT_PROTOTYPES 1
 #include "render/renderer.h"
 
-#include <GL/osmesa.h>
 #include <GL/gl.h>
 #include <GL/glext.h>
+#include <GL/osmesa.h>
 
 #include <cmath>
 #include <sstream>
@@ -77,7 +77,8 @@ double Signature(const geometry::TriangleMesh& m) {
   double s = static_cast<double>(m.vertices.size()) * 1e-3 + m.triangles.size();
   const size_t n = m.vertices.size();
   const size_t step = std::max<size_t>(1, n / 16);
-  for (size_t i = 0; i < n; i += step) s += m.vertices[i].dot(Eigen::Vector3d(1.0, 3.1, 7.7)) * (i + 1);
+  for (size_t i = 0; i < n; i += step)
+    s += m.vertices[i].dot(Eigen::Vector3d(1.0, 3.1, 7.7)) * (i + 1);
   return s;
 }
 
@@ -226,7 +227,8 @@ Renderer::Renderer(RenderOptions options) : options_(options), impl_(std::make_u
                          3,
                          0};
   impl_->ctx = OSMesaCreateContextAttribs(attribs, nullptr);
-  if (!impl_->ctx) throw RuntimeFailure("renderer: OSMesaCreateContextAttribs (GL 3.3 core) failed");
+  if (!impl_->ctx)
+    throw RuntimeFailure("renderer: OSMesaCreateContextAttribs (GL 3.3 core) failed");
   impl_->MakeCurrent();
   if (!glGetString(GL_VERSION))
     throw RuntimeFailure("renderer: glGetString returned NULL (is libGL linked with OSMesa?)");

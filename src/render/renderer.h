@@ -43,9 +43,9 @@ struct RenderOptions {
 struct RenderedView {
   CameraIntrinsics K;
   Pose X_WC = Pose::Identity();
-  std::vector<float> depth_m;   // width*height
-  std::vector<uint8_t> rgb;     // width*height*3, empty if colour was not asked for
-  int backface_pixels = 0;      // pixels showing a back face (inside of a mesh)
+  std::vector<float> depth_m;  // width*height
+  std::vector<uint8_t> rgb;    // width*height*3, empty if colour was not asked for
+  int backface_pixels = 0;     // pixels showing a back face (inside of a mesh)
   float depth(int u, int v) const { return depth_m[static_cast<size_t>(v) * K.width + u]; }
 };
 
@@ -70,8 +70,8 @@ class Renderer {
                       const CameraIntrinsics& K, bool with_colour = true);
   /// The same into `out`, reusing its buffers (no page faults for fresh image buffers: large
   /// allocations are mmap'd when M_TRIM_THRESHOLD is set without M_MMAP_THRESHOLD).
-  void RenderInto(const std::vector<PosedMesh>& meshes, const Pose& X_WC,
-                  const CameraIntrinsics& K, bool with_colour, RenderedView* out);
+  void RenderInto(const std::vector<PosedMesh>& meshes, const Pose& X_WC, const CameraIntrinsics& K,
+                  bool with_colour, RenderedView* out);
 
   /// Drops the cached GPU buffers of `mesh` (call before modifying or freeing it).
   void Forget(const geometry::TriangleMesh* mesh);

@@ -21,10 +21,10 @@ constexpr int kAngleTable = 1024;
 
 // Acklam's rational approximation of the standard normal quantile (relative error < 1.2e-9).
 double NormalQuantile(double p) {
-  static const double a[] = {-3.969683028665376e+01, 2.209460984245205e+02, -2.759285104469687e+02,
+  static const double a[] = {-3.969683028665376e+01, 2.209460984245205e+02,  -2.759285104469687e+02,
                              1.383577518672690e+02,  -3.066479806614716e+01, 2.506628277459239e+00};
   static const double b[] = {-5.447609879822406e+01, 1.615858368580409e+02, -1.556989798598866e+02,
-                             6.680131188771972e+01,  -1.328068155288572e+01};
+                             6.680131188771972e+01, -1.328068155288572e+01};
   static const double c[] = {-7.784894002430293e-03, -3.223964580411365e-01, -2.400758277161838e+00,
                              -2.549732539343734e+00, 4.374664141464968e+00,  2.938163982698783e+00};
   static const double d[] = {7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00,
@@ -45,7 +45,8 @@ double NormalQuantile(double p) {
          (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1);
 }
 
-// Standard normal values at the 4096 mid-quantiles (16 KB: stays in L1), rescaled to unit variance exactly.
+// Standard normal values at the 4096 mid-quantiles (16 KB: stays in L1), rescaled to unit variance
+// exactly.
 const std::array<float, 4096>& NormalTable() {
   static const std::array<float, 4096> table = [] {
     std::array<double, 4096> v{};
@@ -85,9 +86,7 @@ struct FastNormal {
 
 double ClampAngle(double theta, double max_angle) { return std::clamp(theta, 0.0, max_angle); }
 
-bool Continuous(float z0, float z1) {
-  return z1 > 0 && std::abs(z1 - z0) <= 0.01f + 0.03f * z0;
-}
+bool Continuous(float z0, float z1) { return z1 > 0 && std::abs(z1 - z0) <= 0.01f + 0.03f * z0; }
 
 }  // namespace
 
@@ -184,7 +183,8 @@ void CosinesInto(const RenderedView& view, std::vector<float>& out) {
       const float yd = dn ? zd * ry[v + 1] : py, yu = up ? zu * ry[v - 1] : py;
       const float zd_ = dn ? zd : z, zu_ = up ? zu : z;
       const float ty0 = rx[u] * (zd_ - zu_), ty1 = yd - yu, ty2 = zd_ - zu_;
-      const float n0 = tx1 * ty2 - tx2 * ty1, n1 = tx2 * ty0 - tx0 * ty2, n2 = tx0 * ty1 - tx1 * ty0;
+      const float n0 = tx1 * ty2 - tx2 * ty1, n1 = tx2 * ty0 - tx0 * ty2,
+                  n2 = tx0 * ty1 - tx1 * ty0;
       const float nn = n0 * n0 + n1 * n1 + n2 * n2, pp = px * px + py * py + z * z;
       const float dot = n0 * px + n1 * py + n2 * z;
       out[i] = nn > 0 ? std::min(1.0f, std::abs(dot) / std::sqrt(nn * pp)) : 1.0f;

@@ -82,7 +82,8 @@ TEST(SimCamera, FollowsTheFlangeAndSeesTheGripperAndTheTable) {
         ++gripper;
         EXPECT_EQ(f.at(u, v), 0);  // below the 0.35 m minimum: no data
       }
-      const double z_table = h / n_C.dot(Eigen::Vector3d((u - 159.5) / 291.5, (v - 119.5) / 289.5, 1));
+      const double z_table =
+          h / n_C.dot(Eigen::Vector3d((u - 159.5) / 291.5, (v - 119.5) / 289.5, 1));
       if (z_table > 0.35 && z_table < 1.4 && std::abs(z - z_table) < 1e-4) {
         ++table;
         table_ok += std::abs(f.at(u, v) * 1e-3 - z_table) <= 0.5e-3 + 5e-6;

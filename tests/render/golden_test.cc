@@ -51,7 +51,8 @@ void CheckGolden(const std::string& view) {
       if (std::abs(a - b) > 1) ++off;
     }
   EXPECT_GT(valid, W * H / 2);
-  EXPECT_LE(off, 0.005 * W * H) << off << " pixels differ by more than 1 mm from " << GoldenPath(view);
+  EXPECT_LE(off, 0.005 * W * H) << off << " pixels differ by more than 1 mm from "
+                                << GoldenPath(view);
 }
 
 TEST(Golden, PartsOverview) { CheckGolden("parts_overview"); }

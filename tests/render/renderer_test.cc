@@ -35,7 +35,8 @@ TEST(Renderer, FrontoParallelPlaneIsExactEverywhere) {
   const geometry::TriangleMesh plane = Plane(10.0);
   const CameraIntrinsics K = Carmine();
   for (double d : {0.35, 0.6, 1.0, 1.4, 2.0}) {
-    const RenderedView view = Shared().Render({{&plane, Pose::Identity(), {1, 1, 1}}}, LookDown(d), K);
+    const RenderedView view =
+        Shared().Render({{&plane, Pose::Identity(), {1, 1, 1}}}, LookDown(d), K);
     double worst = 0;
     for (float z : view.depth_m) worst = std::max(worst, std::abs(z - d));
     EXPECT_LT(worst, 1e-5) << "at " << d << " m";
@@ -81,8 +82,10 @@ TEST(Renderer, BoxEdgesLandOnTheProjectedPixels) {
   // The top face's corners projected: the camera looks straight down so it is an axis-aligned
   // rectangle in the image; the sides are not visible from a camera above the top face.
   const Pose X_CW = X_WC.inverse();
-  const Eigen::Vector3d c0 = X_CW * (X_WB * Eigen::Vector3d(-size.x() / 2, size.y() / 2, size.z() / 2));
-  const Eigen::Vector3d c1 = X_CW * (X_WB * Eigen::Vector3d(size.x() / 2, -size.y() / 2, size.z() / 2));
+  const Eigen::Vector3d c0 =
+      X_CW * (X_WB * Eigen::Vector3d(-size.x() / 2, size.y() / 2, size.z() / 2));
+  const Eigen::Vector3d c1 =
+      X_CW * (X_WB * Eigen::Vector3d(size.x() / 2, -size.y() / 2, size.z() / 2));
   const double u0 = K.fx * c0.x() / c0.z() + K.cx, v0 = K.fy * c0.y() / c0.z() + K.cy;
   const double u1 = K.fx * c1.x() / c1.z() + K.cx, v1 = K.fy * c1.y() / c1.z() + K.cy;
   ASSERT_LT(u0, u1);
@@ -119,7 +122,8 @@ TEST(Renderer, NothingHitGivesZeroDepthAndBackground) {
   const geometry::TriangleMesh box = Box({0.1, 0.1, 0.1});
   const CameraIntrinsics K = Carmine(64, 48);
   // The box is behind the camera.
-  const RenderedView view = Shared().Render({{&box, Pose::Identity(), {1, 0, 0}}}, LookDown(-1.0), K);
+  const RenderedView view =
+      Shared().Render({{&box, Pose::Identity(), {1, 0, 0}}}, LookDown(-1.0), K);
   for (float z : view.depth_m) EXPECT_EQ(z, 0.0f);
   EXPECT_EQ(view.rgb[0], static_cast<uint8_t>(std::lround(0.05 * 255)));
 }
@@ -129,7 +133,8 @@ TEST(Renderer, CachesBuffersPerMeshAndForgets) {
   const geometry::TriangleMesh a = Box({0.1, 0.1, 0.1}), b = Plane(2.0);
   const CameraIntrinsics K = Carmine(80, 60);
   for (int k = 0; k < 3; ++k) {
-    r.Render({{&a, PoseFromXyzRpy(0.01 * k, 0, 0, 0, 0, 0), {1, 1, 1}}, {&b, Pose::Identity(), {1, 1, 1}}},
+    r.Render({{&a, PoseFromXyzRpy(0.01 * k, 0, 0, 0, 0, 0), {1, 1, 1}},
+              {&b, Pose::Identity(), {1, 1, 1}}},
              LookDown(1.0), K);
   }
   EXPECT_EQ(r.cached_meshes(), 2);
@@ -142,7 +147,8 @@ TEST(Renderer, ResizesBetweenImageSizes) {
   const geometry::TriangleMesh plane = Plane(10.0);
   for (int w : {32, 640, 97}) {
     const CameraIntrinsics K = Carmine(w, w * 3 / 4);
-    const RenderedView v = Shared().Render({{&plane, Pose::Identity(), {1, 1, 1}}}, LookDown(0.7), K);
+    const RenderedView v =
+        Shared().Render({{&plane, Pose::Identity(), {1, 1, 1}}}, LookDown(0.7), K);
     ASSERT_EQ(v.depth_m.size(), static_cast<size_t>(K.width) * K.height);
     EXPECT_NEAR(v.depth(w / 2, K.height / 2), 0.7, 1e-5);
   }
@@ -184,10 +190,12 @@ TEST(Renderer, BadInputIsAClearError) {
   sheared.linear()(0, 1) = 0.3;
   expect_error(K, sheared, "rigid");
   expect_error(K, LookDown(0.0), "inside a mesh");  // the camera at the box's centre
-  EXPECT_THROW(Shared().Render({{nullptr, Pose::Identity(), {1, 1, 1}}}, LookDown(2), K), InputError);
+  EXPECT_THROW(Shared().Render({{nullptr, Pose::Identity(), {1, 1, 1}}}, LookDown(2), K),
+               InputError);
   geometry::TriangleMesh broken = Box({0.1, 0.1, 0.1});
   broken.triangles[3] = Eigen::Vector3i(0, 1, 42);
-  EXPECT_THROW(Shared().Render({{&broken, Pose::Identity(), {1, 1, 1}}}, LookDown(2), K), InputError);
+  EXPECT_THROW(Shared().Render({{&broken, Pose::Identity(), {1, 1, 1}}}, LookDown(2), K),
+               InputError);
   EXPECT_THROW(Renderer(RenderOptions{.near_m = 1.0, .far_m = 0.5}), InputError);
 }
 

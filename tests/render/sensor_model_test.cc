@@ -62,7 +62,8 @@ TEST(SensorModel, NoiseOffGivesExactDepthInMillimetres) {
   int valid = 0;
   for (int v = 0; v < K.height; ++v)
     for (int u = 0; u < K.width; ++u) {
-      const double z = n_C.dot(p_C) / n_C.dot(Eigen::Vector3d((u - K.cx) / K.fx, (v - K.cy) / K.fy, 1));
+      const double z =
+          n_C.dot(p_C) / n_C.dot(Eigen::Vector3d((u - K.cx) / K.fx, (v - K.cy) / K.fy, 1));
       if (z < 0.35 || z > 1.4) continue;  // near the limits rounding may fall either way
       if (std::abs(z - 0.35) < 1e-3 || std::abs(z - 1.4) < 1e-3) continue;
       ASSERT_NE(f.at(u, v), 0) << u << "," << v;
@@ -97,7 +98,8 @@ TEST(SensorModel, NothingOutsideTheValidRange) {
     for (bool noise : {false, true}) {
       SensorSpec spec;
       spec.noise = noise;
-      const RenderedView view = Shared().Render({{&plane, Pose::Identity(), {1, 1, 1}}}, LookDown(d), K);
+      const RenderedView view =
+          Shared().Render({{&plane, Pose::Identity(), {1, 1, 1}}}, LookDown(d), K);
       Rng rng(3);
       const DepthFrame f = SensorModel(spec).Apply(view, rng);
       int valid = 0;
@@ -122,7 +124,8 @@ TEST(SensorModel, NothingOutsideTheValidRange) {
 void ExpectPlaneSigma(double d, const SensorSpec& spec) {
   const geometry::TriangleMesh plane = Plane(10.0);
   const CameraIntrinsics K = Carmine();
-  const RenderedView view = Shared().Render({{&plane, Pose::Identity(), {1, 1, 1}}}, LookDown(d), K);
+  const RenderedView view =
+      Shared().Render({{&plane, Pose::Identity(), {1, 1, 1}}}, LookDown(d), K);
   Rng rng(42);
   const DepthFrame f = SensorModel(spec).Apply(view, rng);
   double sum = 0, sum2 = 0;
@@ -161,7 +164,8 @@ TEST(SensorModel, QuantizationGivesDisparitySteps) {
   const SensorSpec spec = Only(true, false, false, false);
   const double fb = spec.baseline_m * K.fx;
   for (double d : {0.5, 0.9, 1.3}) {
-    const RenderedView view = Shared().Render({{&plane, Pose::Identity(), {1, 1, 1}}}, LookDown(d), K);
+    const RenderedView view =
+        Shared().Render({{&plane, Pose::Identity(), {1, 1, 1}}}, LookDown(d), K);
     Rng rng(5);
     const DepthFrame f = SensorModel(spec).Apply(view, rng);
     const double expected = fb / (std::round(fb / d / 0.125) * 0.125);
@@ -209,7 +213,8 @@ TEST(SensorModel, ScanlineShadowsAgreeWithARenderFromTheProjector) {
   BoxScene s;
   const CameraIntrinsics K = Carmine();
   const std::vector<PosedMesh> meshes = {
-      s.meshes()[0], s.meshes()[1],
+      s.meshes()[0],
+      s.meshes()[1],
       {&s.box, PoseFromXyzRpy(0.15, 0.1, 0.05, 0.3, 0.2, 0.7), {1, 1, 1}}};
   const Pose X_WC = LookDown(0.9) * PoseFromXyzRpy(0, 0, 0, 0.1, -0.15, 0.2);
   const RenderedView cam = Shared().Render(meshes, X_WC, K);
@@ -272,8 +277,8 @@ TEST(SensorModel, SameRngSameFrameOtherSeedOtherFrame) {
 TEST(SensorModel, CaptureCarmineRendersAndApplies) {
   BoxScene s;
   Rng rng(8);
-  const DepthFrame f = CaptureCarmine(Shared(), SensorModel(Off()), s.meshes(), LookDown(0.8),
-                                      Carmine(), rng);
+  const DepthFrame f =
+      CaptureCarmine(Shared(), SensorModel(Off()), s.meshes(), LookDown(0.8), Carmine(), rng);
   EXPECT_EQ(f.at(320, 240), 600);
   EXPECT_EQ(f.rgb.size(), 640u * 480u * 3u);
 }

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <sstream>
 
 #include "common/error.h"
@@ -47,8 +46,9 @@ CameraPlacement PlaceCameraInCell(const scene::Scene& scene, const scene::Layout
   const std::optional<robot::JointVector> q = kin.InverseNearest(X_BF, home);
   if (!q) {
     out.world = std::make_unique<physics::World>(scene, layout);
-    out.note = "no UR10 IK solution within the joint limits for this camera pose: the arm is "
-               "left out, the camera stands free";
+    out.note =
+        "no UR10 IK solution within the joint limits for this camera pose: the arm is "
+        "left out, the camera stands free";
     return out;
   }
   out.world = std::make_unique<physics::World>(scene, layout, &arm, &gripper);
@@ -58,15 +58,15 @@ CameraPlacement PlaceCameraInCell(const scene::Scene& scene, const scene::Layout
   int flange = out.world->FindLink("flange");
   if (flange < 0) flange = out.world->FindLink("tool0");
   const double err =
-      flange < 0 ? -1.0
-                 : ((out.world->LinkPose(flange) * scene.camera.X_FC).translation() -
-                    X_WC.translation()).norm();
+      flange < 0
+          ? -1.0
+          : ((out.world->LinkPose(flange) * scene.camera.X_FC).translation() - X_WC.translation())
+                .norm();
   out.arm_placed = true;
   out.q = *q;
   std::ostringstream note;
-  note << "the arm is placed by IK (q = "
-       << q->transpose().format(Eigen::IOFormat(4, 0, ", ", "")) << " rad; camera "
-       << err * 1e3 << " mm from the asked pose), gripper on the flange";
+  note << "the arm is placed by IK (q = " << q->transpose().format(Eigen::IOFormat(4, 0, ", ", ""))
+       << " rad; camera " << err * 1e3 << " mm from the asked pose), gripper on the flange";
   out.note = note.str();
   return out;
 }
