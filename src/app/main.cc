@@ -19,8 +19,11 @@ std::vector<CommandEntry>& CommandRegistry() {
 }  // namespace kittwin::app
 
 int main(int argc, char** argv) {
-  // llvmpipe page-faults every frame when glibc trims the heap (docs/performance.md).
+  // llvmpipe and the image-sized buffers page-fault every frame when glibc trims the heap or
+  // maps large blocks afresh (setting the trim threshold also fixes the mmap threshold at its
+  // 128 KiB default): keep both high (docs/performance.md, Camera).
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
   using namespace kittwin;
   CLI::App cli{"kittwin: a digital twin of a vision-based robotic kitting cell"};
   cli.require_subcommand(1);
