@@ -196,6 +196,11 @@ LINK_MASS = (0.05, 0.15, 0.15, 0.05)
 KNUCKLE = 0.020                 # link_0: scissor axis to proximal axis (our estimate)
 PROX_LEN, PROX_OFF, PROX_BEND = 0.050, -0.028, -0.52
 MID_LEN = 0.039
+# The distal joint's zero pose bends the tip back by the proximal bend, so that at p = 0 the distal
+# pad is parallel to the proximal link (vertical). With the data sheet's counter-rotating distal
+# (-(70/140) deg x p against the proximal's (70/148) deg x p) the pad then stays within 4 deg of
+# vertical up to p = 140 and meets a part's side face flat, not its top edge (our choice).
+DIST_BEND = -PROX_BEND
 DIST_LEN = 0.033                # our estimate
 FINGER_W = 0.030                # finger width along the finger's z (our estimate)
 FINGER_T = 0.018                # phalanx thickness along the finger's y (our estimate)
@@ -273,8 +278,8 @@ def write_gripper():
                             (0, 0, PROX_BEND), (0, 0, 1), MIDDLE, 20.0, 2.0))
         out.append(box_link(l3, LINK_MASS[3], (DIST_LEN - 0.002, FINGER_T, FINGER_W),
                             (0.002 + (DIST_LEN - 0.002) / 2, 0, 0)))
-        out.append(revolute(f"finger_{fname.lower()}_joint_3", l2, l3, (MID_LEN, 0, 0), (0, 0, 0),
-                            (0, 0, 1), DISTAL, 20.0, 2.0))
+        out.append(revolute(f"finger_{fname.lower()}_joint_3", l2, l3, (MID_LEN, 0, 0),
+                            (0, 0, DIST_BEND), (0, 0, 1), DISTAL, 20.0, 2.0))
     out.append("</robot>\n")
     with open(os.path.join(HERE, "robotiq_3f.urdf"), "w") as fh:
         fh.write("".join(out))

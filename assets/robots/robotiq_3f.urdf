@@ -142,7 +142,7 @@
   <joint name="finger_a_joint_3" type="revolute">
     <parent link="finger_a_link_2"/>
     <child link="finger_a_link_3"/>
-    <origin xyz="0.039 0 0" rpy="0 0 0"/>
+    <origin xyz="0.039 0 0" rpy="0 0 0.52"/>
     <axis xyz="0 0 1.0"/>
     <limit lower="-1.2217" upper="-0.0523" effort="20.0" velocity="2.0"/>
   </joint>
@@ -230,7 +230,7 @@
   <joint name="finger_b_joint_3" type="revolute">
     <parent link="finger_b_link_2"/>
     <child link="finger_b_link_3"/>
-    <origin xyz="0.039 0 0" rpy="0 0 0"/>
+    <origin xyz="0.039 0 0" rpy="0 0 0.52"/>
     <axis xyz="0 0 1.0"/>
     <limit lower="-1.2217" upper="-0.0523" effort="20.0" velocity="2.0"/>
   </joint>
@@ -318,7 +318,7 @@
   <joint name="finger_c_joint_3" type="revolute">
     <parent link="finger_c_link_2"/>
     <child link="finger_c_link_3"/>
-    <origin xyz="0.039 0 0" rpy="0 0 0"/>
+    <origin xyz="0.039 0 0" rpy="0 0 0.52"/>
     <axis xyz="0 0 1.0"/>
     <limit lower="-1.2217" upper="-0.0523" effort="20.0" velocity="2.0"/>
   </joint>
