@@ -56,8 +56,9 @@ std::string BoxSvg(const scene::BoxSpec& box, const std::vector<scene::PartSpec>
     s << "<path d='" << pd << "' fill='none' stroke='#f33' stroke-width='0.3'/>\n";
   }
   for (const auto& piece : box.pieces) {
-    if (piece.z_min > 0) s << "<path d='" << path(piece.outline, Pose::Identity())
-                           << "' fill='none' stroke='#06c' stroke-width='0.15'/>\n";
+    if (piece.z_min > 0)
+      s << "<path d='" << path(piece.outline, Pose::Identity())
+        << "' fill='none' stroke='#06c' stroke-width='0.15'/>\n";
   }
   s << "</g></svg>\n";
   return s.str();
@@ -83,8 +84,10 @@ RunFn Setup(CLI::App& app) {
       ->check(CLI::Range(0.0, 50.0));
   app.add_option("--depth-fraction", o->depth_fraction, "Pocket depth / part height")
       ->check(CLI::Range(0.05, 0.95));
-  app.add_option("--wall-mm", o->wall_mm, "Minimum wall between pockets")->check(CLI::Range(2.0, 100.0));
-  app.add_option("--floor-mm", o->floor_mm, "Floor under the deepest pocket")->check(CLI::Range(2.0, 100.0));
+  app.add_option("--wall-mm", o->wall_mm, "Minimum wall between pockets")
+      ->check(CLI::Range(2.0, 100.0));
+  app.add_option("--floor-mm", o->floor_mm, "Floor under the deepest pocket")
+      ->check(CLI::Range(2.0, 100.0));
   app.add_option("--mesh-unit", o->mesh_unit, "Unit of mesh files given to --parts")
       ->check(CLI::IsMember({"mm", "m"}));
   app.add_option("--mesh-mass-g", o->mesh_mass_g,
@@ -94,10 +97,12 @@ RunFn Setup(CLI::App& app) {
     for (const std::string& f : o->parts) {
       const std::filesystem::path p(f);
       if (IsMeshFile(p)) {
-        const geometry::TriangleMesh mesh = geometry::LoadMesh(p, o->mesh_unit == "mm" ? 0.001 : 1.0);
+        const geometry::TriangleMesh mesh =
+            geometry::LoadMesh(p, o->mesh_unit == "mm" ? 0.001 : 1.0);
         double mass_kg = o->mesh_mass_g / 1000.0;
         if (mass_kg <= 0) mass_kg = std::abs(geometry::SignedVolume(mesh)) * 1240.0 * 0.5;
-        parts.push_back(scene::MakePartFromMesh(p.stem().string(), mesh, mass_kg, 0.45, false, p.string()));
+        parts.push_back(
+            scene::MakePartFromMesh(p.stem().string(), mesh, mass_kg, 0.45, false, p.string()));
         parts.back().source = p;
       } else {
         for (auto& part : scene::LoadPartSet(p)) parts.push_back(std::move(part));
@@ -115,26 +120,30 @@ RunFn Setup(CLI::App& app) {
       const std::filesystem::path file = out / (SafeName(part.name) + ".stl");
       geometry::SaveMesh(part.mesh, file, 1000.0);
       const auto axes = geometry::ComputePrincipalAxes(part.footprint);
-      std::printf("%-12s %6.1f x %5.1f mm (minor width %5.1f), area %7.0f mm^2, height %4.1f mm, "
-                  "%5.1f g, %2zu convex pieces -> %s\n",
-                  part.name.c_str(), axes.major_width_m * 1000, axes.minor_width_m * 1000,
-                  axes.minor_width_m * 1000, geometry::Area(part.footprint) * 1e6, part.height_m * 1000,
-                  part.mass_kg * 1000, part.pieces.size(), file.string().c_str());
+      std::printf(
+          "%-12s %6.1f x %5.1f mm (minor width %5.1f), area %7.0f mm^2, height %4.1f mm, "
+          "%5.1f g, %2zu convex pieces -> %s\n",
+          part.name.c_str(), axes.major_width_m * 1000, axes.minor_width_m * 1000,
+          axes.minor_width_m * 1000, geometry::Area(part.footprint) * 1e6, part.height_m * 1000,
+          part.mass_kg * 1000, part.pieces.size(), file.string().c_str());
     }
-    const std::filesystem::path box_file = o->box_out.empty() ? out / "kitting_box.stl" : std::filesystem::path(o->box_out);
+    const std::filesystem::path box_file =
+        o->box_out.empty() ? out / "kitting_box.stl" : std::filesystem::path(o->box_out);
     geometry::SaveMesh(box.mesh, box_file, 1000.0);
     std::filesystem::path svg = box_file;
     svg.replace_extension(".svg");
     WriteFileAtomic(svg, BoxSvg(box, parts));
-    std::printf("box %.1f x %.1f x %.1f mm, %zu pockets, %zu collision prisms -> %s (top view %s)\n",
-                box.size_m.x() * 1000, box.size_m.y() * 1000, box.size_m.z() * 1000,
-                box.pockets.size(), box.pieces.size(), box_file.string().c_str(), svg.string().c_str());
+    std::printf(
+        "box %.1f x %.1f x %.1f mm, %zu pockets, %zu collision prisms -> %s (top view %s)\n",
+        box.size_m.x() * 1000, box.size_m.y() * 1000, box.size_m.z() * 1000, box.pockets.size(),
+        box.pieces.size(), box_file.string().c_str(), svg.string().c_str());
     return 0;
   };
 }
 
 }  // namespace
 
-KITTWIN_COMMAND(assets, "assets", "Write part meshes and the kitting box generated for a part set", Setup);
+KITTWIN_COMMAND(assets, "assets", "Write part meshes and the kitting box generated for a part set",
+                Setup);
 
 }  // namespace kittwin::app

@@ -104,7 +104,8 @@ TriangleMesh MakeSphere(double r, int n) {
       mesh.triangles.emplace_back(at(i, k), at(i + 1, k + 1), at(i + 1, k));
     }
   }
-  for (int k = 0; k < n; ++k) mesh.triangles.emplace_back(north, at(rings - 1, k), at(rings - 1, k + 1));
+  for (int k = 0; k < n; ++k)
+    mesh.triangles.emplace_back(north, at(rings - 1, k), at(rings - 1, k + 1));
   return mesh;
 }
 
@@ -115,7 +116,8 @@ void Transform(TriangleMesh& mesh, const Pose& X) {
 void Append(TriangleMesh& dst, const TriangleMesh& src) {
   const int offset = static_cast<int>(dst.vertices.size());
   dst.vertices.insert(dst.vertices.end(), src.vertices.begin(), src.vertices.end());
-  for (const auto& t : src.triangles) dst.triangles.push_back(t + Eigen::Vector3i::Constant(offset));
+  for (const auto& t : src.triangles)
+    dst.triangles.push_back(t + Eigen::Vector3i::Constant(offset));
 }
 
 double SignedVolume(const TriangleMesh& mesh) {

@@ -1,16 +1,17 @@
 #include "geometry/mesh_io.h"
 
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
 #include <algorithm>
 #include <assimp/Exporter.hpp>
 #include <assimp/Importer.hpp>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
 #include <cctype>
 #include <cmath>
 #include <map>
 #include <memory>
-#include <tuple>
 #include <string>
+#include <tuple>
 
 #include "common/error.h"
 #include "common/file_io.h"
@@ -26,8 +27,8 @@ std::string LowerExtension(const std::filesystem::path& path) {
   return ext;
 }
 
-void AppendNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent,
-                double scale, TriangleMesh& out) {
+void AppendNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent, double scale,
+                TriangleMesh& out) {
   const aiMatrix4x4 M = parent * node->mTransformation;
   for (unsigned m = 0; m < node->mNumMeshes; ++m) {
     const aiMesh* mesh = scene->mMeshes[node->mMeshes[m]];
@@ -44,7 +45,8 @@ void AppendNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& par
                                  offset + static_cast<int>(face.mIndices[2]));
     }
   }
-  for (unsigned c = 0; c < node->mNumChildren; ++c) AppendNode(scene, node->mChildren[c], M, scale, out);
+  for (unsigned c = 0; c < node->mNumChildren; ++c)
+    AppendNode(scene, node->mChildren[c], M, scale, out);
 }
 
 }  // namespace
@@ -57,9 +59,9 @@ TriangleMesh LoadMesh(const std::filesystem::path& path, double metres_per_unit)
     throw InputError(path.string() + ": mesh unit must be positive");
   }
   Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFile(
-      path.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                         aiProcess_SortByPType | aiProcess_DropNormals);
+  const aiScene* scene =
+      importer.ReadFile(path.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                           aiProcess_SortByPType | aiProcess_DropNormals);
   if (scene == nullptr || scene->mRootNode == nullptr) {
     throw InputError(path.string() + ": cannot read mesh: " + importer.GetErrorString());
   }
@@ -73,7 +75,8 @@ TriangleMesh LoadMesh(const std::filesystem::path& path, double metres_per_unit)
   std::vector<int> remap(mesh.vertices.size());
   for (size_t i = 0; i < mesh.vertices.size(); ++i) {
     const auto& v = mesh.vertices[i];
-    auto [it, inserted] = id.emplace(std::make_tuple(v.x(), v.y(), v.z()), static_cast<int>(vertices.size()));
+    auto [it, inserted] =
+        id.emplace(std::make_tuple(v.x(), v.y(), v.z()), static_cast<int>(vertices.size()));
     if (inserted) vertices.push_back(v);
     remap[i] = it->second;
   }
@@ -87,14 +90,18 @@ TriangleMesh LoadMesh(const std::filesystem::path& path, double metres_per_unit)
   return welded;
 }
 
-void SaveMesh(const TriangleMesh& mesh, const std::filesystem::path& path,
-              double units_per_metre) {
+void SaveMesh(const TriangleMesh& mesh, const std::filesystem::path& path, double units_per_metre) {
   const std::string ext = LowerExtension(path);
   std::string format;
-  if (ext == ".stl") format = "stlb";
-  else if (ext == ".obj") format = "obj";
-  else if (ext == ".ply") format = "plyb";
-  else throw InputError(path.string() + ": unknown mesh extension '" + ext + "' (use .stl, .obj, .ply)");
+  if (ext == ".stl")
+    format = "stlb";
+  else if (ext == ".obj")
+    format = "obj";
+  else if (ext == ".ply")
+    format = "plyb";
+  else
+    throw InputError(path.string() + ": unknown mesh extension '" + ext +
+                     "' (use .stl, .obj, .ply)");
   if (path.has_parent_path()) EnsureDirectory(path.parent_path());
 
   auto scene = std::make_unique<aiScene>();

@@ -346,8 +346,10 @@ class EarClipper {
       if (inside && LocallyInside(k, M)) {
         const double dy = std::abs(q.y() - M.y());
         const double dx = q.x() - M.x();
-        const double t = dx > 0 ? dy / dx : (dy == 0 ? 0.0 : std::numeric_limits<double>::infinity());
-        if (t < best_tan || (t == best_tan && (q - M).squaredNorm() < (nodes_[best].p - M).squaredNorm())) {
+        const double t =
+            dx > 0 ? dy / dx : (dy == 0 ? 0.0 : std::numeric_limits<double>::infinity());
+        if (t < best_tan ||
+            (t == best_tan && (q - M).squaredNorm() < (nodes_[best].p - M).squaredNorm())) {
           best = k;
           best_tan = t;
         }
@@ -432,7 +434,8 @@ std::string ValidatePolygon(const Polygon& polygon) {
   std::vector<Edge> edges;
   for (size_t r = 0; r < rings.size(); ++r) {
     const Ring& ring = *rings[r];
-    for (size_t i = 0; i < ring.size(); ++i) edges.push_back({r, i, ring[i], ring[(i + 1) % ring.size()]});
+    for (size_t i = 0; i < ring.size(); ++i)
+      edges.push_back({r, i, ring[i], ring[(i + 1) % ring.size()]});
   }
   for (size_t e = 0; e < edges.size(); ++e) {
     for (size_t f = e + 1; f < edges.size(); ++f) {
@@ -451,7 +454,8 @@ std::string ValidatePolygon(const Polygon& polygon) {
           const V2& f_other = (E.i + 1) % n == F.i ? F.b : F.a;
           if (Cross(e_other, shared, f_other) == 0.0 &&
               (e_other - shared).dot(f_other - shared) > 0)
-            return (E.ring == 0 ? std::string("outer ring") : "hole " + std::to_string(E.ring - 1)) +
+            return (E.ring == 0 ? std::string("outer ring")
+                                : "hole " + std::to_string(E.ring - 1)) +
                    " folds back on itself";
           continue;
         }
@@ -584,7 +588,8 @@ std::vector<Eigen::Vector3i> Triangulate(const Polygon& polygon) {
   };
   const int n_outer = static_cast<int>(polygon.outer.size());
   const std::vector<int> outer = ring_indices(0, n_outer, true);
-  if (outer.size() < 3) throw InputError("polygon: the outer ring has fewer than 3 distinct points");
+  if (outer.size() < 3)
+    throw InputError("polygon: the outer ring has fewer than 3 distinct points");
   const int outer_node = clipper.AddRing(outer);
   // Holes in order of decreasing max x, so that each bridge goes right to the outer ring or to
   // an already bridged hole.
@@ -633,7 +638,8 @@ std::vector<Ring> ConvexPieces(const Polygon& polygon) {
   // Directed edge -> piece.
   std::map<std::pair<int, int>, int> edge_piece;
   for (size_t k = 0; k < pieces.size(); ++k) {
-    for (size_t j = 0; j < 3; ++j) edge_piece[{pieces[k][j], pieces[k][(j + 1) % 3]}] = static_cast<int>(k);
+    for (size_t j = 0; j < 3; ++j)
+      edge_piece[{pieces[k][j], pieces[k][(j + 1) % 3]}] = static_cast<int>(k);
   }
   struct Diagonal {
     int u, v;
@@ -698,7 +704,8 @@ std::vector<Ring> ConvexPieces(const Polygon& polygon) {
         const int b = ring[j];
         const int c = ring[(j + 1) % ring.size()];
         const double cr = Cross(points[a], points[b], points[c]);
-        if (std::abs(cr) <= 1e-9 * (points[b] - points[a]).norm() * (points[c] - points[b]).norm()) {
+        if (std::abs(cr) <=
+            1e-9 * (points[b] - points[a]).norm() * (points[c] - points[b]).norm()) {
           ring.erase(ring.begin() + static_cast<long>(j));
           changed = true;
         }

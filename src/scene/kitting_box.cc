@@ -29,7 +29,7 @@ struct Item {
   double w() const { return box.sizes().x(); }
   double h() const { return box.sizes().y(); }
   Eigen::Vector2d offset = Eigen::Vector2d::Zero();  // where the part origin goes in the plate
-  Eigen::AlignedBox2d cell;                           // the item's share of the plate
+  Eigen::AlignedBox2d cell;                          // the item's share of the plate
 };
 
 struct Packing {
@@ -78,7 +78,8 @@ Packing Shelf(std::vector<Item> items, double max_width, double wall) {
   return p;
 }
 
-void AddPrisms(const Polygon& region, double z0, double z1, std::vector<geometry::ConvexPrism>& out) {
+void AddPrisms(const Polygon& region, double z0, double z1,
+               std::vector<geometry::ConvexPrism>& out) {
   if (!(z1 > z0)) return;
   for (Ring& r : geometry::ConvexPieces(region)) out.push_back({std::move(r), z0, z1});
 }
@@ -157,7 +158,8 @@ BoxSpec MakeKittingBox(const std::vector<PartSpec>& parts, const BoxOptions& o) 
     Item it;
     it.part = static_cast<int>(i);
     it.outline = pocket;
-    if (o.align_pockets && !part.rotationally_symmetric) it.yaw = geometry::MinAreaRectangleYaw(pocket);
+    if (o.align_pockets && !part.rotationally_symmetric)
+      it.yaw = geometry::MinAreaRectangleYaw(pocket);
     items.push_back(it);
   }
 
@@ -183,7 +185,8 @@ BoxSpec MakeKittingBox(const std::vector<PartSpec>& parts, const BoxOptions& o) 
       total += it.w();
     }
     for (int step = 0; step <= 40; ++step) {
-      const double max_width = o.wall_m + widest + o.wall_m + (total - widest + o.wall_m * turned.size()) * step / 40.0;
+      const double max_width =
+          o.wall_m + widest + o.wall_m + (total - widest + o.wall_m * turned.size()) * step / 40.0;
       Packing p = Shelf(turned, max_width, o.wall_m);
       const double area = p.width * p.height;
       const double aspect = std::max(p.width, p.height) / std::min(p.width, p.height);
@@ -245,7 +248,8 @@ BoxSpec MakeKittingBox(const std::vector<PartSpec>& parts, const BoxOptions& o) 
     cell_polygons.push_back(cell);
     const Polygon& pocket = pocket_in_B[cell_part[k]];
     // Rim around this pocket: the cell minus the pocket's outer ring (islands added below).
-    AddRegion(geometry::Difference({cell}, {Polygon{pocket.outer, {}}}), o.floor_m, top, o.tile_m, box.pieces, box.mesh);
+    AddRegion(geometry::Difference({cell}, {Polygon{pocket.outer, {}}}), o.floor_m, top, o.tile_m,
+              box.pieces, box.mesh);
     // Islands (the holes of a part leave pins standing in the pocket), full height.
     for (const Ring& h : pocket.holes) {
       Ring island(h.rbegin(), h.rend());
@@ -253,10 +257,12 @@ BoxSpec MakeKittingBox(const std::vector<PartSpec>& parts, const BoxOptions& o) 
     }
     // Filler under a pocket shallower than the deepest one.
     const double floor_z = top - box.pockets[cell_part[k]].depth_m;
-    if (floor_z > o.floor_m + 1e-9) AddRegion({pocket}, o.floor_m, floor_z, 0.0, box.pieces, box.mesh);
+    if (floor_z > o.floor_m + 1e-9)
+      AddRegion({pocket}, o.floor_m, floor_z, 0.0, box.pieces, box.mesh);
   }
   // What the cells leave of the plate (row ends, between rows): full height.
-  AddRegion(geometry::Difference({plate}, cell_polygons), o.floor_m, top, 0.0, box.pieces, box.mesh);
+  AddRegion(geometry::Difference({plate}, cell_polygons), o.floor_m, top, 0.0, box.pieces,
+            box.mesh);
   return box;
 }
 

@@ -16,7 +16,8 @@ using geometry::Polygon;
 double Yaw(const Pose& X) { return std::atan2(X.linear()(1, 0), X.linear()(0, 0)); }
 
 Polygon InWorld(const Polygon& p, const Pose& X) {
-  return geometry::Transformed(p, geometry::Pose2(X.translation().x(), X.translation().y(), Yaw(X)));
+  return geometry::Transformed(p,
+                               geometry::Pose2(X.translation().x(), X.translation().y(), Yaw(X)));
 }
 
 Polygon PlateOutline(const Scene& scene) {
@@ -43,7 +44,8 @@ bool Draw(const Polygon& outline, const Area& area, double z, Rng& rng, Pose& X)
   const double yaw = area.yaw_min_rad == area.yaw_max_rad
                          ? area.yaw_min_rad
                          : rng.Uniform(area.yaw_min_rad, area.yaw_max_rad);
-  const Eigen::AlignedBox2d b = geometry::Bounds(geometry::Transformed(outline, geometry::Pose2(0, 0, yaw)));
+  const Eigen::AlignedBox2d b =
+      geometry::Bounds(geometry::Transformed(outline, geometry::Pose2(0, 0, yaw)));
   const Eigen::Vector2d lo = area.min_xy - b.min();
   const Eigen::Vector2d hi = area.max_xy - b.max();
   if ((lo.array() > hi.array()).any()) return false;
@@ -55,7 +57,9 @@ bool Draw(const Polygon& outline, const Area& area, double z, Rng& rng, Pose& X)
 
 }  // namespace
 
-Layout SampleLayout(const Scene& scene, Rng& rng) { return SampleLayout(scene, rng, LayoutOptions{}); }
+Layout SampleLayout(const Scene& scene, Rng& rng) {
+  return SampleLayout(scene, rng, LayoutOptions{});
+}
 
 Layout SampleLayout(const Scene& scene, Rng& rng, const LayoutOptions& options) {
   const double z = scene.table_top_z();
@@ -149,7 +153,8 @@ std::string CheckLayout(const Scene& scene, const Layout& layout, double margin_
   for (size_t i = 0; i < fp.size(); ++i) {
     for (size_t j = i + 1; j < fp.size(); ++j) {
       // Gap between footprints: the smallest vertex-to-boundary distance both ways.
-      if (Overlap(fp[i], fp[j])) return "parts " + scene.parts[i].name + " and " + scene.parts[j].name + " overlap";
+      if (Overlap(fp[i], fp[j]))
+        return "parts " + scene.parts[i].name + " and " + scene.parts[j].name + " overlap";
       double gap = 1e300;
       for (const auto& p : fp[i].outer) gap = std::min(gap, geometry::DistanceToBoundary(fp[j], p));
       for (const auto& p : fp[j].outer) gap = std::min(gap, geometry::DistanceToBoundary(fp[i], p));

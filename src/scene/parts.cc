@@ -19,7 +19,8 @@ constexpr double kRoundTolerance_m = 0.0005;
 
 std::vector<geometry::ConvexPrism> PrismsOf(const Polygon& footprint, double height_m) {
   std::vector<geometry::ConvexPrism> out;
-  for (geometry::Ring& r : geometry::ConvexPieces(footprint)) out.push_back({std::move(r), 0.0, height_m});
+  for (geometry::Ring& r : geometry::ConvexPieces(footprint))
+    out.push_back({std::move(r), 0.0, height_m});
   return out;
 }
 
@@ -118,7 +119,8 @@ PartSpec ReadPartEntry(const YamlReader& e) {
     part = MakePartFromMesh(name, mesh, mass_kg, friction, symmetric, context);
     part.source = file;
     if (part.height_m < 0.003 || part.height_m > 0.3) {
-      e.Fail("mesh", "is " + std::to_string(part.height_m * 1000) + " mm high, outside [3, 300] mm (wrong mesh_unit?)");
+      e.Fail("mesh", "is " + std::to_string(part.height_m * 1000) +
+                         " mm high, outside [3, 300] mm (wrong mesh_unit?)");
     }
   } else {
     Polygon outline;

@@ -125,7 +125,8 @@ Scene LoadScene(const std::filesystem::path& path, const LoadOptions& options) {
   // Parts: a part-set file or an inline list, not both.
   if (root.Has("part_set") == root.Has("parts")) {
     if (root.Has("parts")) root.Fail("parts", "cannot be given together with 'part_set'");
-    throw InputError(root.Where() + ": (top level): required key 'part_set' (a part-set file) or "
+    throw InputError(root.Where() +
+                     ": (top level): required key 'part_set' (a part-set file) or "
                      "'parts' (a list) is missing");
   }
   if (root.Has("part_set")) {
@@ -164,7 +165,8 @@ Scene LoadScene(const std::filesystem::path& path, const LoadOptions& options) {
     cam.X_FC = ReadPose(c, "mount_xyz_m", "mount_rpy_deg", 1.0);
     cam.min_range_m = c.Double("min_range_m", 0.05, 20.0);
     cam.max_range_m = c.Double("max_range_m", 0.05, 20.0);
-    if (!(cam.max_range_m > cam.min_range_m)) c.Fail("max_range_m", "must exceed min_range_m (" + Num(cam.min_range_m) + ")");
+    if (!(cam.max_range_m > cam.min_range_m))
+      c.Fail("max_range_m", "must exceed min_range_m (" + Num(cam.min_range_m) + ")");
     cam.baseline_m = c.Double("baseline_m", 0.0, 1.0);
     const YamlReader n = c.Map("noise");
     cam.noise.enabled = n.Bool("enabled");
@@ -232,9 +234,9 @@ Scene LoadScene(const std::filesystem::path& path, const LoadOptions& options) {
   }
   for (size_t i = 0; i < s.parts.size(); ++i) {
     const Eigen::AlignedBox2d b = geometry::Bounds(s.parts[i].footprint);
-    const double r = std::max({b.min().norm(), b.max().norm(),
-                               Eigen::Vector2d(b.min().x(), b.max().y()).norm(),
-                               Eigen::Vector2d(b.max().x(), b.min().y()).norm()});
+    const double r =
+        std::max({b.min().norm(), b.max().norm(), Eigen::Vector2d(b.min().x(), b.max().y()).norm(),
+                  Eigen::Vector2d(b.max().x(), b.min().y()).norm()});
     const Eigen::Vector2d room = s.parts_area.max_xy - s.parts_area.min_xy;
     if (2 * r > room.minCoeff()) {
       throw InputError(path.string() + ": parts_area: part '" + s.parts[i].name +

@@ -194,7 +194,8 @@ int YamlReader::Int(const std::string& key, int lo, int hi) const {
   errno = 0;
   const long long v = std::strtoll(begin, &end, 10);
   if (end == begin || *end != '\0' || errno != 0) Fail(key, "is not an integer");
-  if (v < lo || v > hi) Fail(key, "is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  if (v < lo || v > hi)
+    Fail(key, "is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
   return static_cast<int>(v);
 }
 
@@ -241,7 +242,8 @@ std::string YamlReader::StringOr(const std::string& key, const std::string& fall
   return String(key);
 }
 
-std::string YamlReader::Choice(const std::string& key, const std::vector<std::string>& allowed) const {
+std::string YamlReader::Choice(const std::string& key,
+                               const std::vector<std::string>& allowed) const {
   const std::string v = String(key);
   std::string list;
   for (const std::string& a : allowed) {
@@ -251,12 +253,16 @@ std::string YamlReader::Choice(const std::string& key, const std::vector<std::st
   Fail(key, "is not one of: " + list);
 }
 
-std::vector<double> YamlReader::Doubles(const std::string& key, size_t n, double lo, double hi) const {
+std::vector<double> YamlReader::Doubles(const std::string& key, size_t n, double lo,
+                                        double hi) const {
   const YAML::Node seq = Get(key);
-  if (!seq.IsSequence()) Fail(key, "is " + TypeName(seq) + ", expected a list of " + std::to_string(n) + " numbers");
-  if (seq.size() != n) Fail(key, "has " + std::to_string(seq.size()) + " entries, expected " + std::to_string(n));
+  if (!seq.IsSequence())
+    Fail(key, "is " + TypeName(seq) + ", expected a list of " + std::to_string(n) + " numbers");
+  if (seq.size() != n)
+    Fail(key, "has " + std::to_string(seq.size()) + " entries, expected " + std::to_string(n));
   std::vector<double> out;
-  for (size_t i = 0; i < n; ++i) out.push_back(ParseDouble(seq[i], KeyPath(key) + "[" + std::to_string(i) + "]", lo, hi));
+  for (size_t i = 0; i < n; ++i)
+    out.push_back(ParseDouble(seq[i], KeyPath(key) + "[" + std::to_string(i) + "]", lo, hi));
   return out;
 }
 
@@ -280,7 +286,8 @@ std::vector<Eigen::Vector2d> YamlReader::PointsOfNode(const YAML::Node& seq,
   return out;
 }
 
-std::vector<Eigen::Vector2d> YamlReader::Points(const std::string& key, double lo, double hi) const {
+std::vector<Eigen::Vector2d> YamlReader::Points(const std::string& key, double lo,
+                                                double hi) const {
   return PointsOfNode(Get(key), KeyPath(key), lo, hi);
 }
 
@@ -297,7 +304,8 @@ std::filesystem::path YamlReader::PathValue(const std::string& key) const {
 
 std::filesystem::path YamlReader::ExistingFile(const std::string& key) const {
   const std::filesystem::path p = PathValue(key);
-  if (!std::filesystem::is_regular_file(p)) Fail(key, "names a file that does not exist (" + p.string() + ")");
+  if (!std::filesystem::is_regular_file(p))
+    Fail(key, "names a file that does not exist (" + p.string() + ")");
   return p;
 }
 
@@ -315,7 +323,8 @@ void YamlReader::RejectUnknown() const {
 }
 
 namespace {
-void Flatten(const YAML::Node& node, const std::string& prefix, const YamlReader& r, ParamSet& out) {
+void Flatten(const YAML::Node& node, const std::string& prefix, const YamlReader& r,
+             ParamSet& out) {
   for (auto it = node.begin(); it != node.end(); ++it) {
     const std::string key = prefix + it->first.as<std::string>();
     const YAML::Node v = it->second;

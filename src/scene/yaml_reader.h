@@ -76,7 +76,7 @@ class YamlReader {
   std::string ValueText(const YAML::Node& n) const;
   std::string WhereOf(const YAML::Node& n) const;
   std::vector<Eigen::Vector2d> PointsOfNode(const YAML::Node& seq, const std::string& key_path,
-                                           double lo, double hi) const;
+                                            double lo, double hi) const;
   double ParseDouble(const YAML::Node& n, const std::string& key_path, double lo, double hi) const;
 
   YAML::Node node_;

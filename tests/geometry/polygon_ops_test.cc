@@ -91,7 +91,8 @@ TEST(PolygonOpsTest, CentroidOfAnLAndOfAPlateWithAHole) {
   // L = 0.1 x 0.02 (centroid (0.05, 0.01)) + 0.02 x 0.06 above it (centroid (0.01, 0.05)).
   Polygon l{LShape(0.1, 0.08, 0.02), {}};
   const double a1 = 0.1 * 0.02, a2 = 0.02 * 0.06;
-  const Eigen::Vector2d expected = (a1 * Eigen::Vector2d(0.05, 0.01) + a2 * Eigen::Vector2d(0.01, 0.05)) / (a1 + a2);
+  const Eigen::Vector2d expected =
+      (a1 * Eigen::Vector2d(0.05, 0.01) + a2 * Eigen::Vector2d(0.01, 0.05)) / (a1 + a2);
   EXPECT_LT((Centroid(l) - expected).norm(), 1e-12);
   // Off-centre hole moves the centroid away from it.
   Polygon h{Square(0, 0, 0.1), {Reversed(Square(0.02, 0, 0.02))}};
@@ -152,7 +153,7 @@ TEST(PolygonOpsTest, OffsetKeepsTheDistanceEverywhere) {
 
 TEST(PolygonOpsTest, OffsetThatSplitsReturnsTheLargestPiece) {
   // Two squares joined by a thin bridge: shrinking by more than half the bridge splits them.
-  Ring dumbbell{{0, 0}, {0.04, 0}, {0.04, 0.018}, {0.06, 0.018}, {0.06, 0}, {0.09, 0},
+  Ring dumbbell{{0, 0},       {0.04, 0},    {0.04, 0.018}, {0.06, 0.018}, {0.06, 0},    {0.09, 0},
                 {0.09, 0.04}, {0.06, 0.04}, {0.06, 0.022}, {0.04, 0.022}, {0.04, 0.04}, {0, 0.04}};
   const auto all = OffsetAll(Polygon{dumbbell, {}}, -0.003);
   ASSERT_EQ(all.size(), 2u);
@@ -258,16 +259,17 @@ TEST(PolygonOpsTest, ConvexPiecesOfAnOffsetPlate) {
 TEST(PolygonOpsTest, ContainsAndRingInside) {
   const Polygon frame{Square(0, 0, 0.1), {Reversed(Square(0, 0, 0.04))}};
   EXPECT_TRUE(Contains(frame, {0.04, 0.0}));
-  EXPECT_FALSE(Contains(frame, {0.0, 0.0}));    // in the hole
-  EXPECT_FALSE(Contains(frame, {0.06, 0.0}));   // outside
-  EXPECT_TRUE(Contains(frame, {0.05, 0.0}));    // on the boundary
-  EXPECT_TRUE(Contains(frame, {0.02, 0.0}));    // on the hole's boundary
+  EXPECT_FALSE(Contains(frame, {0.0, 0.0}));   // in the hole
+  EXPECT_FALSE(Contains(frame, {0.06, 0.0}));  // outside
+  EXPECT_TRUE(Contains(frame, {0.05, 0.0}));   // on the boundary
+  EXPECT_TRUE(Contains(frame, {0.02, 0.0}));   // on the hole's boundary
   EXPECT_TRUE(RingInside(Square(0.035, 0.0, 0.02), frame));
   EXPECT_FALSE(RingInside(Square(0.03, 0.0, 0.03), frame));  // overlaps the hole
   EXPECT_FALSE(RingInside(Square(0.0, 0.0, 0.08), frame));   // covers the hole
   // An L's notch: a square whose corners are all inside but an edge crosses the notch.
   const Polygon l{LShape(0.1, 0.1, 0.02), {}};
-  EXPECT_FALSE(RingInside({{0.01, 0.01}, {0.09, 0.01}, {0.09, 0.015}, {0.015, 0.09}, {0.01, 0.09}}, l));
+  EXPECT_FALSE(
+      RingInside({{0.01, 0.01}, {0.09, 0.01}, {0.09, 0.015}, {0.015, 0.09}, {0.01, 0.09}}, l));
   EXPECT_NEAR(DistanceToBoundary(frame, {0.03, 0.0}), 0.01, 1e-15);
 }
 

@@ -27,16 +27,16 @@ inline Ring Gear(double r_root, double r_tip, int teeth) {
   for (int k = 0; k < teeth; ++k) {
     const double a0 = 2 * M_PI * k / teeth;
     const double step = 2 * M_PI / teeth;
-    for (double f : {0.0, 0.25}) ring.emplace_back(r_root * std::cos(a0 + f * step), r_root * std::sin(a0 + f * step));
-    for (double f : {0.3, 0.7}) ring.emplace_back(r_tip * std::cos(a0 + f * step), r_tip * std::sin(a0 + f * step));
+    for (double f : {0.0, 0.25})
+      ring.emplace_back(r_root * std::cos(a0 + f * step), r_root * std::sin(a0 + f * step));
+    for (double f : {0.3, 0.7})
+      ring.emplace_back(r_tip * std::cos(a0 + f * step), r_tip * std::sin(a0 + f * step));
     ring.emplace_back(r_root * std::cos(a0 + 0.75 * step), r_root * std::sin(a0 + 0.75 * step));
   }
   return ring;
 }
 
-inline Ring Reversed(Ring r) {
-  return Ring(r.rbegin(), r.rend());
-}
+inline Ring Reversed(Ring r) { return Ring(r.rbegin(), r.rend()); }
 
 // An L: legs a x t and b x t.
 inline Ring LShape(double a, double b, double t) {

@@ -17,7 +17,8 @@ using geometry::Ring;
 
 Polygon InBox(const Polygon& p, const Pose& X_BA) {
   const double yaw = std::atan2(X_BA.linear()(1, 0), X_BA.linear()(0, 0));
-  return geometry::Transformed(p, geometry::Pose2(X_BA.translation().x(), X_BA.translation().y(), yaw));
+  return geometry::Transformed(
+      p, geometry::Pose2(X_BA.translation().x(), X_BA.translation().y(), yaw));
 }
 
 // Points along every edge of every ring (n per edge, plus the vertices).
@@ -27,7 +28,8 @@ std::vector<Eigen::Vector2d> Samples(const Polygon& p, int n) {
   for (const Ring& h : p.holes) rings.push_back(&h);
   for (const Ring* r : rings)
     for (size_t i = 0; i < r->size(); ++i)
-      for (int k = 0; k < n; ++k) out.push_back((*r)[i] + ((*r)[(i + 1) % r->size()] - (*r)[i]) * k / n);
+      for (int k = 0; k < n; ++k)
+        out.push_back((*r)[i] + ((*r)[(i + 1) % r->size()] - (*r)[i]) * k / n);
   return out;
 }
 
@@ -40,10 +42,25 @@ double Distance(const Polygon& a, const Polygon& b) {
 
 std::vector<PartSpec> OtherShapes() {
   std::vector<PartSpec> parts;
-  parts.push_back(MakePartFromOutline("tee", Polygon{{{-0.04, 0}, {0.04, 0}, {0.04, 0.022}, {0.011, 0.022}, {0.011, 0.072}, {-0.011, 0.072}, {-0.011, 0.022}, {-0.04, 0.022}}, {}}, 0.024, 0.04, 0.45, false, "tee"));
-  parts.push_back(MakePartFromOutline("frame", Polygon{{{0, 0}, {0.06, 0}, {0.06, 0.05}, {0, 0.05}}, {{{0.015, 0.015}, {0.015, 0.035}, {0.045, 0.035}, {0.045, 0.015}}}}, 0.03, 0.04, 0.45, false, "frame"));
+  parts.push_back(MakePartFromOutline("tee",
+                                      Polygon{{{-0.04, 0},
+                                               {0.04, 0},
+                                               {0.04, 0.022},
+                                               {0.011, 0.022},
+                                               {0.011, 0.072},
+                                               {-0.011, 0.072},
+                                               {-0.011, 0.022},
+                                               {-0.04, 0.022}},
+                                              {}},
+                                      0.024, 0.04, 0.45, false, "tee"));
+  parts.push_back(MakePartFromOutline(
+      "frame",
+      Polygon{{{0, 0}, {0.06, 0}, {0.06, 0.05}, {0, 0.05}},
+              {{{0.015, 0.015}, {0.015, 0.035}, {0.045, 0.035}, {0.045, 0.015}}}},
+      0.03, 0.04, 0.45, false, "frame"));
   Polygon disc;
-  for (int k = 0; k < 48; ++k) disc.outer.emplace_back(0.03 * std::cos(2 * M_PI * k / 48), 0.03 * std::sin(2 * M_PI * k / 48));
+  for (int k = 0; k < 48; ++k)
+    disc.outer.emplace_back(0.03 * std::cos(2 * M_PI * k / 48), 0.03 * std::sin(2 * M_PI * k / 48));
   parts.push_back(MakePartFromOutline("disc", disc, 0.02, 0.03, 0.45, true, "disc"));
   return parts;
 }
@@ -86,7 +103,8 @@ void ExpectValidBox(const std::vector<PartSpec>& parts, const BoxOptions& o) {
     }
     // The seated part is inside its pocket; the same part moved by the full gap is not.
     EXPECT_TRUE(geometry::RingInside(part.outer, Polygon{pocket.outer, {}}));
-    const Polygon shifted = InBox(parts[i].footprint, PoseFromXyzRpy(d + 0.001, 0, 0, 0, 0, 0) * k.X_BH * k.X_HP);
+    const Polygon shifted =
+        InBox(parts[i].footprint, PoseFromXyzRpy(d + 0.001, 0, 0, 0, 0, 0) * k.X_BH * k.X_HP);
     EXPECT_FALSE(geometry::RingInside(shifted.outer, Polygon{pocket.outer, {}}));
     // Inside the plate with a full wall to the rim.
     for (const auto& p : pocket.outer) {
@@ -99,7 +117,8 @@ void ExpectValidBox(const std::vector<PartSpec>& parts, const BoxOptions& o) {
   // Pockets are at least a wall apart.
   for (size_t i = 0; i < pockets_B.size(); ++i)
     for (size_t j = i + 1; j < pockets_B.size(); ++j)
-      EXPECT_GE(Distance(Polygon{pockets_B[i].outer, {}}, Polygon{pockets_B[j].outer, {}}), o.wall_m - 1e-9)
+      EXPECT_GE(Distance(Polygon{pockets_B[i].outer, {}}, Polygon{pockets_B[j].outer, {}}),
+                o.wall_m - 1e-9)
           << i << " " << j;
 
   // Pieces: convex prisms inside the plate that, with the pockets, tile it at every height.
@@ -112,10 +131,12 @@ void ExpectValidBox(const std::vector<PartSpec>& parts, const BoxOptions& o) {
     volume += geometry::SignedArea(piece.outline) * (piece.z_max - piece.z_min);
   }
   double pocket_volume = 0;
-  for (size_t i = 0; i < parts.size(); ++i) pocket_volume += geometry::Area(box.pockets[i].outline) * box.pockets[i].depth_m;
+  for (size_t i = 0; i < parts.size(); ++i)
+    pocket_volume += geometry::Area(box.pockets[i].outline) * box.pockets[i].depth_m;
   // Clipper's 10 nm grid: relative area errors ~1e-8.
   EXPECT_NEAR(volume, box.size_m.prod() - pocket_volume, 1e-7 * box.size_m.prod());
-  for (double z : {o.floor_m * 0.5, box.size_m.z() - 0.5 * max_depth * 0.05, box.size_m.z() - 1e-4}) {
+  for (double z :
+       {o.floor_m * 0.5, box.size_m.z() - 0.5 * max_depth * 0.05, box.size_m.z() - 1e-4}) {
     // At height z: the pieces' cross sections do not overlap, and with the pockets open at z
     // they cover the plate exactly.
     std::vector<Polygon> solid;
@@ -140,7 +161,8 @@ void ExpectValidBox(const std::vector<PartSpec>& parts, const BoxOptions& o) {
     for (const auto& p : geometry::Union(solid)) u += geometry::Area(p);
     EXPECT_NEAR(u, area, 1e-7 * area);  // no overlaps
     // No piece intrudes into an open pocket.
-    for (const auto& p : geometry::Intersection(solid, open_pockets)) EXPECT_LT(geometry::Area(p), 1e-10);
+    for (const auto& p : geometry::Intersection(solid, open_pockets))
+      EXPECT_LT(geometry::Area(p), 1e-10);
   }
   // The visual mesh spans the plate.
   const Eigen::AlignedBox3d b = geometry::Bounds(box.mesh);

@@ -22,7 +22,8 @@ double PiecesArea(const PartSpec& p) {
 
 TEST(PartsTest, OutlinePartIsCentredExtrudedAndSplit) {
   // An L drawn far from the origin.
-  Polygon l{{{0.1, 0.1}, {0.17, 0.1}, {0.17, 0.125}, {0.125, 0.125}, {0.125, 0.16}, {0.1, 0.16}}, {}};
+  Polygon l{{{0.1, 0.1}, {0.17, 0.1}, {0.17, 0.125}, {0.125, 0.125}, {0.125, 0.16}, {0.1, 0.16}},
+            {}};
   const PartSpec p = MakePartFromOutline("ell", l, 0.025, 0.04, 0.45, false, "test");
   EXPECT_LT(geometry::Centroid(p.footprint).norm(), 1e-12);
   EXPECT_NEAR(geometry::Area(p.footprint), geometry::Area(l), 1e-15);
@@ -49,8 +50,9 @@ TEST(PartsTest, BadOutlinesAndValuesAreInputErrors) {
 }
 
 TEST(PartsTest, MeshPartTakesItsFootprintFromTheMesh) {
-  const PartSpec p = MakePartFromMesh("star", geometry::LoadMesh("tests/scenes/meshes/star5.stl", 0.001),
-                                      0.025, 0.45, false, "star5.stl");
+  const PartSpec p =
+      MakePartFromMesh("star", geometry::LoadMesh("tests/scenes/meshes/star5.stl", 0.001), 0.025,
+                       0.45, false, "star5.stl");
   EXPECT_NEAR(p.height_m, 0.022, 1e-6);
   EXPECT_LT(geometry::Centroid(p.footprint).norm(), 1e-9);
   EXPECT_NEAR(geometry::Bounds(p.mesh).min().z(), 0.0, 1e-9);
@@ -98,12 +100,14 @@ TEST(PartsTest, PaperSetMatchesTheIssue) {
   const auto ax4 = geometry::ComputePrincipalAxes(by_name["No.4"]->footprint);
   const auto ax7 = geometry::ComputePrincipalAxes(by_name["No.7"]->footprint);
   EXPECT_NEAR(ax4.minor_width_m / ax4.major_width_m, ax7.minor_width_m / ax7.major_width_m, 0.05);
-  EXPECT_GT(geometry::Area(by_name["No.4"]->footprint) / geometry::Area(by_name["No.7"]->footprint), 1.25);
+  EXPECT_GT(geometry::Area(by_name["No.4"]->footprint) / geometry::Area(by_name["No.7"]->footprint),
+            1.25);
 }
 
 TEST(PartsTest, RoundnessOfACircleAndOfASquare) {
   Polygon c;
-  for (int k = 0; k < 64; ++k) c.outer.emplace_back(0.04 * std::cos(2 * M_PI * k / 64), 0.04 * std::sin(2 * M_PI * k / 64));
+  for (int k = 0; k < 64; ++k)
+    c.outer.emplace_back(0.04 * std::cos(2 * M_PI * k / 64), 0.04 * std::sin(2 * M_PI * k / 64));
   EXPECT_NEAR(RoundnessError(c), 0.04 * (1 - std::cos(M_PI / 64)), 1e-12);  // chord sag
   Polygon sq{{{-0.02, -0.02}, {0.02, -0.02}, {0.02, 0.02}, {-0.02, 0.02}}, {}};
   EXPECT_NEAR(RoundnessError(sq), 0.02 * std::sqrt(2.0) - 0.02, 1e-12);

@@ -13,7 +13,8 @@ namespace {
 constexpr double kDeg = M_PI / 180;
 
 // Pixel of a world point seen from X_WC with intrinsics K (false if behind the camera).
-bool Project(const CameraIntrinsics& K, const Pose& X_WC, const Eigen::Vector3d& p_W, Eigen::Vector2d& uv) {
+bool Project(const CameraIntrinsics& K, const Pose& X_WC, const Eigen::Vector3d& p_W,
+             Eigen::Vector2d& uv) {
   const Eigen::Vector3d p_C = X_WC.inverse() * p_W;
   if (p_C.z() <= 0) return false;
   uv = {K.fx * p_C.x() / p_C.z() + K.cx, K.fy * p_C.y() / p_C.z() + K.cy};
@@ -46,7 +47,8 @@ TEST(SceneTest, PaperCellHoldsTheCell) {
   EXPECT_NEAR(c.min_range_m, 0.35, 1e-12);
   EXPECT_NEAR(c.max_range_m, 1.4, 1e-12);
   EXPECT_NEAR(c.baseline_m, 0.075, 1e-12);
-  EXPECT_TRUE(c.noise.enabled && c.noise.quantization && c.noise.axial && c.noise.lateral && c.noise.shadows);
+  EXPECT_TRUE(c.noise.enabled && c.noise.quantization && c.noise.axial && c.noise.lateral &&
+              c.noise.shadows);
   // Stage sections are flattened text for their consumers.
   EXPECT_EQ(s.vision.values().at("near_cut_m"), "0.55");
   EXPECT_EQ(s.vision.values().at("beyond_first_m"), "0.15");
@@ -61,8 +63,9 @@ TEST(SceneTest, OverviewsSeeTheirWholeAreaAndLookStraightDown) {
     const Area* area;
     double height;
   };
-  for (const Case& k : {Case{"parts_overview", &s.parts_area, 0.80}, Case{"box_overview", &s.box_area, 0.80},
-                        Case{"close_top", &s.parts_area, 0.62}}) {
+  for (const Case& k :
+       {Case{"parts_overview", &s.parts_area, 0.80}, Case{"box_overview", &s.box_area, 0.80},
+        Case{"close_top", &s.parts_area, 0.62}}) {
     SCOPED_TRACE(k.view);
     const View* v = s.FindView(k.view);
     ASSERT_NE(v, nullptr);
@@ -97,7 +100,9 @@ TEST(SceneTest, MinimalSceneFlattensNestedParameters) {
     s.vision.Double("nested.b", 0, 0, 1);
     FAIL() << "a list is not a number";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("tests/scenes/minimal.yaml: vision (line 60)"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("tests/scenes/minimal.yaml: vision (line 60)"),
+              std::string::npos)
+        << e.what();
   }
 }
 

@@ -11,7 +11,8 @@ namespace kittwin::scene {
 namespace {
 
 std::filesystem::path Write(const std::string& name, const std::string& text) {
-  const auto dir = std::filesystem::temp_directory_path() / ("kittwin_yaml_reader_test_" + std::to_string(::getpid()));
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("kittwin_yaml_reader_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   std::ofstream(dir / name) << text;
   return dir / name;
@@ -27,7 +28,9 @@ std::string ErrorOf(const std::function<void()>& f) {
 }
 
 TEST(YamlReaderTest, ReadsTypedValues) {
-  const auto f = Write("ok.yaml", "a: 1.5\nn: 3\nflag: true\nname: x\nv: [1, 2, 3]\npts: [[0, 0], [1, 2]]\nsub: {k: 2}\n");
+  const auto f = Write(
+      "ok.yaml",
+      "a: 1.5\nn: 3\nflag: true\nname: x\nv: [1, 2, 3]\npts: [[0, 0], [1, 2]]\nsub: {k: 2}\n");
   const YamlReader r = YamlReader::Open(f);
   EXPECT_DOUBLE_EQ(r.Double("a", 0, 10), 1.5);
   EXPECT_EQ(r.Int("n", 0, 10), 3);
@@ -41,7 +44,8 @@ TEST(YamlReaderTest, ReadsTypedValues) {
 }
 
 TEST(YamlReaderTest, MessagesNameFileLineKeyAndValue) {
-  const auto f = Write("bad.yaml", "top:\n  height_mm: tall\n  count: 2.5\n  big: 900\n  list: [1, 2]\n");
+  const auto f =
+      Write("bad.yaml", "top:\n  height_mm: tall\n  count: 2.5\n  big: 900\n  list: [1, 2]\n");
   const YamlReader top = YamlReader::Open(f).Map("top");
   std::string e = ErrorOf([&] { top.Double("height_mm", 0, 100); });
   EXPECT_NE(e.find(f.string() + ":2"), std::string::npos) << e;
@@ -67,7 +71,9 @@ TEST(YamlReaderTest, RejectsUnknownKeysAndHintsMisspellings) {
   EXPECT_NE(e.find(f.string() + ":2: heigth_mm: unknown key (value '3')"), std::string::npos) << e;
   const YamlReader r2 = YamlReader::Open(f);
   e = ErrorOf([&] { r2.Double("height_mm", 0, 10); });
-  EXPECT_NE(e.find("required key 'height_mm' is missing (found unknown key 'heigth_mm'"), std::string::npos) << e;
+  EXPECT_NE(e.find("required key 'height_mm' is missing (found unknown key 'heigth_mm'"),
+            std::string::npos)
+      << e;
 }
 
 TEST(YamlReaderTest, MalformedAndMissingFiles) {
@@ -86,11 +92,15 @@ TEST(YamlReaderTest, PathsResolveAgainstTheFilesDirectory) {
   const YamlReader r = YamlReader::Open(f);
   EXPECT_EQ(r.PathValue("mesh"), f.parent_path() / "sub/part.stl");
   const std::string e = ErrorOf([&] { r.ExistingFile("missing"); });
-  EXPECT_NE(e.find("missing: value 'nothere.stl' names a file that does not exist"), std::string::npos) << e;
+  EXPECT_NE(e.find("missing: value 'nothere.stl' names a file that does not exist"),
+            std::string::npos)
+      << e;
 }
 
 TEST(YamlReaderTest, FlattensSectionsToDottedKeysWithLines) {
-  const auto f = Write("flat.yaml", "vision:\n  near_cut_m: 0.55\n  arm:\n    host: 10.0.0.2\n  xs: [0.1, 0.2, 0.3]\n");
+  const auto f =
+      Write("flat.yaml",
+            "vision:\n  near_cut_m: 0.55\n  arm:\n    host: 10.0.0.2\n  xs: [0.1, 0.2, 0.3]\n");
   const YamlReader r = YamlReader::Open(f);
   ParamSet p("flat: vision");
   FlattenInto(r.Map("vision"), p);
