@@ -228,10 +228,27 @@ TEST(SimGripper, ReportsContactWhenClosingOnAPart) {
   EXPECT_GT(r.closure_mm + r.closure_deg, 0.0);
 }
 
+// Every part stays in the hand (not dropped, still in contact) after the 20 cm lift and the
+// 50 cm carry at 1 m/s; the slip per part is printed. This is weaker than the issue's bound,
+// which the next (disabled) test asserts.
+TEST(SimGripper, EveryPartIsStillHeldAfterTheCarryAt1MetrePerSecond) {
+  const scene::Scene& s = S();
+  for (int i = 0; i < static_cast<int>(s.parts.size()); ++i) {
+    const GraspResult r = GraspAndCarry(s, i);
+    std::printf("held %-10s gPO %3d %3d %3d | closure %.3f mm %.3f deg | carry slip %.3f mm "
+                "%.3f deg | height %.1f mm\n",
+                s.parts[i].name.c_str(), r.status.gPO[0], r.status.gPO[1], r.status.gPO[2],
+                r.closure_mm, r.closure_deg, r.carry_mm, r.carry_deg, r.drop_z * 1e3);
+    ASSERT_TRUE(r.ok) << s.parts[i].name;
+    EXPECT_TRUE(r.status.InContact()) << s.parts[i].name;
+    EXPECT_GT(r.drop_z, 0.15) << s.parts[i].name << " dropped";
+  }
+}
+
 // KNOWN FAILING (disabled so that ctest stays meaningful; run with
-// --gtest_also_run_disabled_tests): with the fingertip contacts on the parts' top edges the
-// carry slip is 3-9 mm and one part drops. See docs/architecture.md, "Physics and simulated
-// hardware".
+// --gtest_also_run_disabled_tests): with the distal pads near vertical no part drops, but the
+// short parts (No.2, No.5: 20 mm) and No.7 still turn 8-12 degrees in the hand during the carry.
+// See docs/architecture.md, "Physics and simulated hardware".
 TEST(SimGripper, DISABLED_EveryPartHoldsByFrictionWhenCarriedAt1MetrePerSecond) {
   const scene::Scene& s = S();
   for (int i = 0; i < static_cast<int>(s.parts.size()); ++i) {
