@@ -166,7 +166,14 @@ class Scorer : public task::TaskObserver {
     if (every_) {
       char name[64];
       std::snprintf(name, sizeof(name), "%03d_%s.png", frame_count_++, step.c_str());
-      Save(ColourBgr(f.frame), name);
+      // The detections (green) and rejected candidates with their rule (red) of what the task saw.
+      cv::Mat bgr = ColourBgr(f.frame);
+      const vision::ViewKind kind = step.find("hole") != std::string::npos || step == "box_overview"
+                                        ? vision::ViewKind::kHoles
+                                        : vision::ViewKind::kObjects;
+      const vision::DetectionResult r = pipeline_.Detect(f, kind);
+      vision::DrawDetections(bgr, r.detections, r.rejected);
+      Save(bgr, name);
     }
   }
   void OnEvent(task::TaskEvent e, const task::AttemptReport& a) override {
@@ -214,11 +221,10 @@ class Scorer : public task::TaskObserver {
     sink_.Record(r);
     slip_true_.reset();
   }
-  void SavePlacedBox() {
+  void SavePlacedBox(render::Renderer& renderer) {
     if (picture_dir_.empty() || !box_frame_) return;
     std::vector<render::PosedMesh> meshes;
     for (const auto& b : world_.VisualBodies()) meshes.push_back({b.mesh, b.X_WM, b.rgb});
-    render::Renderer renderer;
     const render::RenderedView v = renderer.Render(meshes, box_frame_->X_WC, box_frame_->frame.K);
     cv::Mat rgb(v.K.height, v.K.width, CV_8UC3, const_cast<uint8_t*>(v.rgb.data()));
     cv::Mat bgr;
@@ -382,7 +388,7 @@ IterationOutcome SimIterationRunner::Run(int iteration, const fs::path& run_dir,
   };
   Rng task_rng = it.Derive("task");
   task.Run(task_rng, &scorer);
-  scorer.SavePlacedBox();
+  scorer.SavePlacedBox(*impl_->renderer);
   if (impl_->options.done) impl_->options.done();
 
   IterationOutcome out;

@@ -130,7 +130,9 @@ bool KittingTask::Close() {
 }
 
 void KittingTask::Open() {
-  hw_.gripper->Command(static_cast<uint8_t>(p_.open_position), static_cast<uint8_t>(p_.grip_speed),
+  const int open = p_.preshape_fingers ? p_.approach_position : p_.open_position;
+  motion_.SetFingerPosition(open);
+  hw_.gripper->Command(static_cast<uint8_t>(open), static_cast<uint8_t>(p_.grip_speed),
                        static_cast<uint8_t>(p_.grip_force));
   hw_.gripper->WaitForMotion(3.0);
   if (p_.settle_s > 0) hw_.clock->Sleep(p_.settle_s);
@@ -173,7 +175,12 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
       {a.object_centroid_W.x(), a.object_centroid_W.y(), table_z + p_.close_look_height_m},
       look_yaw, cell_.X_FC);
   if (MoveFree(X_look, &a, "look_object") != Move::kOk) return;
-  std::optional<Blob> b = Nearest(perception_.Objects(Look("close_object")), a.object_centroid_W);
+  const std::vector<Blob> close = perception_.Objects(Look("close_object"));
+  std::optional<Blob> b = Nearest(close, a.object_centroid_W);
+  for (const Blob& c : close) {
+    KITTWIN_LOG(kInfo, "close look at object " << obj << " (" << a.object_centroid_W.transpose()
+                                               << "): blob at " << c.centroid_W.transpose() << " top " << c.top_z_W);
+  }
   if (!b) {
     a.status = AttemptStatus::kNotSeen;
     a.stage = "look_object";

@@ -46,6 +46,8 @@ class Motion {
   virtual void SetObstacles(const std::vector<PerceivedObstacle>& obstacles) = 0;
   /// The part in the gripper (outline in W at the current flange pose X_WF), or none.
   virtual void SetHeld(const std::optional<PerceivedObstacle>& held, const Pose& X_WF) = 0;
+  /// The finger position command (0 open .. 255 closed) the collision model should assume.
+  virtual void SetFingerPosition(int position) {}
 };
 
 }  // namespace kittwin::task

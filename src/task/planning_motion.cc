@@ -64,6 +64,15 @@ MotionPlan PlanningMotion::PlanTo(const robot::JointVector& q_start, const Pose&
   MotionPlan m;
   m.outcome = FromStatus(r.status);
   m.message = r.message;
+  if (r.status == planning::PlanStatus::kInvalidGoal || r.status == planning::PlanStatus::kInvalidStart) {
+    // Name what collides, for the attempt's note.
+    const auto q = r.status == planning::PlanStatus::kInvalidStart
+                       ? std::optional<robot::JointVector>(q_start)
+                       : kin_.InverseNearest(cell_.X_WR.inverse() * X_WF, q_start);
+    if (q) {
+      for (const auto& [a, b] : scene_->Collisions(*q)) m.message += " [" + a + " x " + b + "]";
+    }
+  }
   if (m.ok()) m.trajectory = planning::TimeParameterize(r.path, timing_);
   return m;
 }
@@ -83,6 +92,9 @@ MotionPlan PlanningMotion::PlanLine(const robot::JointVector& q_start, const Pos
   MotionPlan m;
   m.outcome = FromStatus(r.status);
   m.message = r.message;
+  if (!m.ok() && r.path.size() >= 1) {
+    for (const auto& [a, b] : scene_->Collisions(r.path.back())) m.message += " [" + a + " x " + b + "]";
+  }
   if (m.ok()) m.trajectory = planning::TimeParameterize(r.path, timing_);
   return m;
 }
@@ -108,6 +120,10 @@ void PlanningMotion::SetObstacles(const std::vector<PerceivedObstacle>& obstacle
     scene_->AddObstacle(e);
     obstacle_names_.push_back(o.name);
   }
+}
+
+void PlanningMotion::SetFingerPosition(int position) {
+  scene_->SetGripperJoints(robot::GripperJointsAt(position, robot::GripperMode::kBasic).Named());
 }
 
 void PlanningMotion::SetHeld(const std::optional<PerceivedObstacle>& held, const Pose& X_WF) {

@@ -31,6 +31,7 @@ class PlanningMotion : public Motion {
   bool Check(const robot::JointTrajectory& trajectory) override;
   void SetObstacles(const std::vector<PerceivedObstacle>& obstacles) override;
   void SetHeld(const std::optional<PerceivedObstacle>& held, const Pose& X_WF) override;
+  void SetFingerPosition(int position) override;
 
   planning::CollisionScene& collision_scene() { return *scene_; }
 

@@ -12,7 +12,37 @@ std::string Text(const ParamSet& p, const std::string& key, const std::string& f
 }
 }  // namespace
 
-StrategyParams StrategyParams::FromParamSet(const std::string& strategy, const ParamSet& p) {
+namespace {
+// Bare keys, then "<strategy>.key" on top (prefixes of the other strategy are left out).
+ParamSet EffectiveSection(const std::string& strategy, const ParamSet& section) {
+  ParamSet out(section.context());
+  for (const auto& [k, v] : section.values()) {
+    if (k.rfind("paper.", 0) != 0 && k.rfind("improved.", 0) != 0) out.Set(k, v);
+  }
+  const std::string prefix = strategy + ".";
+  for (const auto& [k, v] : section.values()) {
+    if (k.rfind(prefix, 0) == 0) out.Set(k.substr(prefix.size()), v, "as " + k);
+  }
+  return out;
+}
+}  // namespace
+
+StrategyParams StrategyParams::FromParamSet(const std::string& strategy, const ParamSet& section) {
+  if (strategy != "paper" && strategy != "improved") {
+    throw InputError("option --strategy: value '" + strategy + "' must be paper or improved");
+  }
+  // Both strategies' keys are checked, whichever runs, so a typo never waits for the other one.
+  const std::string other = strategy == "paper" ? "improved" : "paper";
+  for (const auto& [k, v] : section.values()) {
+    if (k.rfind(other + ".", 0) == 0) {
+      Build(other, EffectiveSection(other, section));
+      break;
+    }
+  }
+  return Build(strategy, EffectiveSection(strategy, section));
+}
+
+StrategyParams StrategyParams::Build(const std::string& strategy, const ParamSet& p) {
   StrategyParams s;
   if (strategy == "improved") {
     s.global_matching = true;
@@ -23,6 +53,7 @@ StrategyParams StrategyParams::FromParamSet(const std::string& strategy, const P
     s.max_replans = 4;
     s.closed_loop_place = true;
     s.max_place_corrections = 2;
+    s.preshape_fingers = true;
   } else if (strategy != "paper") {
     throw InputError("option --strategy: value '" + strategy + "' must be paper or improved");
   }
@@ -36,6 +67,8 @@ StrategyParams StrategyParams::FromParamSet(const std::string& strategy, const P
   s.max_replans = p.Int("max_replans", s.max_replans, 0, 50);
   s.closed_loop_place = p.Bool("closed_loop_place", s.closed_loop_place);
   s.max_place_corrections = p.Int("max_place_corrections", s.max_place_corrections, 0, 10);
+  s.preshape_fingers = p.Bool("preshape_fingers", s.preshape_fingers);
+  s.approach_position = p.Int("approach_position", s.approach_position, 0, 254);
   s.place_tolerance_m = p.Double("place_tolerance_m", s.place_tolerance_m, 0.0, 0.05);
   s.place_angle_tolerance_rad =
       p.Double("place_angle_tolerance_rad", s.place_angle_tolerance_rad, 0.0, 1.0);

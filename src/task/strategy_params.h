@@ -1,6 +1,7 @@
 // The kitting strategy's switches and settings (the scene's `strategy:` section, keys as the
 // field names). `paper` is the published strategy; `improved` turns on every improvement, and
-// each one can be switched alone in the scene or with --set strategy.<key>=<value>.
+// each one can be switched alone in the scene or with --set strategy.<key>=<value>; keys under
+// `paper:` / `improved:` apply to that strategy only.
 // FromParamSet throws InputError naming the key for a bad value or an unknown key.
 #pragma once
 
@@ -22,6 +23,8 @@ struct StrategyParams {
   int max_replans = 0;
   bool closed_loop_place = false;    // look at the placed part and correct it
   int max_place_corrections = 0;
+  bool preshape_fingers = false;     // approach with the fingers part-closed (approach_position)
+  int approach_position = 110;       //   instead of wide open: a smaller hand among the parts
   double place_tolerance_m = 0.0012;       // closed loop: centroid offset that triggers a correction
   double place_angle_tolerance_rad = 0.03;  // closed loop: rotation that triggers a correction
   // --- geometry of the moves ---
@@ -41,8 +44,12 @@ struct StrategyParams {
   std::string closing_axis = "x";    // flange axis along which the fingers close (x: finger A)
 
   /// Defaults of `strategy` ("paper" or "improved"; InputError otherwise) overridden by the
-  /// section's keys, then RejectUnknown().
+  /// section's bare keys, then by its "<strategy>.key" keys (a nested `paper:` or `improved:`
+  /// map in the scene), then RejectUnknown().
   static StrategyParams FromParamSet(const std::string& strategy, const ParamSet& section);
+
+ private:
+  static StrategyParams Build(const std::string& strategy, const ParamSet& effective);
 };
 
 }  // namespace kittwin::task

@@ -192,7 +192,7 @@ class MockGripper : public hw::Gripper {
   void DoCommand(uint8_t position, uint8_t, uint8_t) override { target_ = position; }
   hw::GripperStatus DoGetStatus() override { return st_; }
   hw::GripperStatus DoWaitForMotion(double) override {
-    if (target_ > 100) {
+    if (target_ > 200) {  // a closing command (opening and pre-shaping are below)
       ++closings;
       const bool held = w_.Close();
       for (int i = 0; i < 3; ++i) st_.gDT[i] = held ? 2 : 3;

@@ -62,3 +62,27 @@ TEST(StrategyParams, BadInputNamesTheKey) {
 
 }  // namespace
 }  // namespace kittwin::task
+
+namespace kittwin::task {
+namespace {
+
+TEST(StrategyParams, KeysUnderAStrategysNameApplyToItAlone) {
+  ParamSet p("scene.yaml: strategy");
+  p.Set("paper.global_matching", "false");
+  p.Set("improved.max_replans", "7");
+  p.Set("close_look_height_m", "0.62");
+  const StrategyParams paper = StrategyParams::FromParamSet("paper", p);
+  const StrategyParams improved = StrategyParams::FromParamSet("improved", p);
+  EXPECT_FALSE(paper.global_matching);
+  EXPECT_TRUE(improved.global_matching);
+  EXPECT_EQ(improved.max_replans, 7);
+  EXPECT_EQ(paper.max_replans, 0);
+  EXPECT_DOUBLE_EQ(paper.close_look_height_m, 0.62);
+  EXPECT_DOUBLE_EQ(improved.close_look_height_m, 0.62);
+  ParamSet typo("s");
+  typo.Set("improved.robust_icq", "true");
+  EXPECT_THROW(StrategyParams::FromParamSet("paper", typo), InputError);  // checked anyway
+}
+
+}  // namespace
+}  // namespace kittwin::task
