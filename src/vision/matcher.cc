@@ -5,18 +5,21 @@
 
 #include "common/error.h"
 #include "vision/hungarian.h"
+#include "vision/icp.h"
 
 namespace kittwin::vision {
 namespace {
 
-std::vector<cv::Point2f> Millimetres(const Detection& d) {
+std::vector<cv::Point2f> Millimetres(const Detection& d, double grow_m) {
   std::vector<cv::Point2f> out;
-  out.reserve(d.contour_W.size());
   if (d.contour_W.empty()) return out;
-  const Eigen::Vector3d c = d.centroid_W;
-  for (const auto& p : d.contour_W) {
-    out.emplace_back(static_cast<float>((p.x() - c.x()) * 1000),
-                     static_cast<float>((p.y() - c.y()) * 1000));
+  std::vector<Eigen::Vector2d> poly;
+  poly.reserve(d.contour_W.size());
+  for (const auto& p : d.contour_W) poly.push_back(p.head<2>() - d.centroid_W.head<2>());
+  if (grow_m > 0) poly = GrowOutline(poly, grow_m);
+  out.reserve(poly.size());
+  for (const auto& p : poly) {
+    out.emplace_back(static_cast<float>(p.x() * 1000), static_cast<float>(p.y() * 1000));
   }
   return out;
 }
@@ -41,6 +44,7 @@ Matcher::Params Matcher::Params::Read(const ParamSet& s) {
   }
   p.area_weight = s.Double("area_weight", p.area_weight, 0.0, 1000.0);
   p.expected_gap_m = s.Double("expected_gap_m", p.expected_gap_m, 0.0, 0.1);
+  p.grow_objects = s.Bool("grow_objects", p.grow_objects);
   return p;
 }
 
@@ -49,8 +53,9 @@ MatchResult Matcher::Match(const std::vector<Detection>& objects,
   MatchResult r;
   const int n = static_cast<int>(objects.size()), m = static_cast<int>(holes.size());
   std::vector<std::vector<cv::Point2f>> om(n), hm(m);
-  for (int i = 0; i < n; ++i) om[i] = Millimetres(objects[i]);
-  for (int j = 0; j < m; ++j) hm[j] = Millimetres(holes[j]);
+  const double grow = p_.grow_objects ? p_.expected_gap_m : 0.0;
+  for (int i = 0; i < n; ++i) om[i] = Millimetres(objects[i], grow);
+  for (int j = 0; j < m; ++j) hm[j] = Millimetres(holes[j], 0.0);
   Eigen::MatrixXd hu(n, m), cost(n, m);
   std::vector<std::vector<bool>> ok(n, std::vector<bool>(m, false));
   for (int i = 0; i < n; ++i) {

@@ -1,6 +1,9 @@
 // Stage 5: matching objects to holes by shape (paper 3.1): the Hu-moment distance of the two
 // outlines (cv::matchShapes on their W-plane contours, in mm) plus the area filter (a hole must
 // be somewhat larger than its part: area_ratio = hole/object in [area_ratio_min, area_ratio_max]).
+// With grow_objects (default) the Hu distance compares the hole with the object's outline grown
+// by expected_gap_m, the shape the pocket really has (a 2.25 mm offset rounds an L's corners and
+// fills a gear's gaps, which moved the raw Hu distance of a part to its own pocket to 0.25).
 //   paper:  objects in order, each takes the free feasible hole of least Hu distance (greedy).
 //   global: the one-to-one assignment minimising the total cost (Hungarian), with
 //           cost = hu_distance + area_weight * |ln(area_ratio / expected_ratio)|, where the
@@ -25,9 +28,12 @@ class Matcher {
     int hu_method = 1;            // cv::ShapeMatchModes: 1 = I1, 2 = I2, 3 = I3
     double area_ratio_min = 0.9;  // hole area / object area
     double area_ratio_max = 1.8;
-    double area_weight = 2.0;     // weight of the area term (global mode's cost)
+    double area_weight = 0.0;     // weight of the area term (0: on the rendered paper cell it
+                                  // cost more matches than it saved)
     double expected_gap_m = 0.00225;  // clearance per side the box gives (cell description)
-    /// Declared keys: hu_method, area_ratio_min, area_ratio_max, area_weight, expected_gap_m.
+    bool grow_objects = true;  // compare the hole with the object's outline grown by the gap
+    /// Declared keys: hu_method, area_ratio_min, area_ratio_max, area_weight, expected_gap_m,
+    /// grow_objects.
     static Params Read(const ParamSet& p);
   };
 
