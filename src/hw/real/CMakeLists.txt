@@ -11,5 +11,5 @@ kittwin_add_library(kittwin_hw_real
           ${CMAKE_CURRENT_BINARY_DIR}/kittwin_control_script.cc motion_guard.cc
           ur_script_writer.cc ur_arm.cc dry_run_arm.cc robotiq_registers.cc robotiq_gripper.cc
           openni_camera.cc real_config.cc real_clock.cc real_cell.cc
-  DEPS kittwin_hw kittwin_common Eigen3::Eigen Threads::Threads PkgConfig::MODBUS
+  DEPS kittwin_hw kittwin_robot kittwin_common Eigen3::Eigen Threads::Threads PkgConfig::MODBUS
        PkgConfig::OPENNI2)

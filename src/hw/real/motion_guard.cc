@@ -1,5 +1,7 @@
 #include "hw/real/motion_guard.h"
 
+#include "robot/ur10_kinematics.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -12,23 +14,8 @@ MotionLimits::MotionLimits() {
 }
 
 Pose Ur10Flange(const robot::JointVector& q) {
-  static const double d[6] = {0.1273, 0, 0, 0.163941, 0.1157, 0.0922};
-  static const double a[6] = {0, -0.612, -0.5723, 0, 0, 0};
-  static const double alpha[6] = {M_PI / 2, 0, 0, M_PI / 2, -M_PI / 2, 0};
-  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
-  for (int i = 0; i < 6; ++i) {
-    const double ct = std::cos(q[i]), st = std::sin(q[i]);
-    const double ca = std::cos(alpha[i]), sa = std::sin(alpha[i]);
-    Eigen::Matrix4d A;
-    A << ct, -st * ca, st * sa, a[i] * ct,  //
-        st, ct * ca, -ct * sa, a[i] * st,   //
-        0, sa, ca, d[i],                    //
-        0, 0, 0, 1;
-    T = T * A;
-  }
-  Pose X;
-  X.matrix() = T;
-  return X;
+  static const robot::Ur10Kinematics kinematics;  // the project's one UR10 DH model
+  return kinematics.Forward(q);
 }
 
 std::vector<robot::JointVector> SampleTrajectory(const robot::JointTrajectory& traj,
