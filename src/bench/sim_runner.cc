@@ -121,6 +121,8 @@ class TimedMotion : public task::Motion {
       return 0;
     });
   }
+  void SetFingerPosition(int position) override { inner_.SetFingerPosition(position); }
+  double FingerReach(int from, int to) override { return inner_.FingerReach(from, to); }
 
  private:
   task::Motion& inner_;

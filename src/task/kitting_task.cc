@@ -38,6 +38,14 @@ KittingTask::KittingTask(const CellDescription& cell, const StrategyParams& para
   KITTWIN_DEMAND(hw_.arm && hw_.gripper && hw_.camera && hw_.clock);
 }
 
+double KittingTask::AboveToolZ(double top_z) const {
+  return top_z + reach_open_ + p_.approach_height_m;
+}
+
+double KittingTask::GraspToolZ(double support_z) const {
+  return support_z + reach_close_ + p_.fingertip_clearance_m;
+}
+
 double KittingTask::CurrentYaw() {
   const Eigen::Matrix3d R = cell_.X_WR.linear() * hw_.arm->GetState().X_BF.linear();
   return std::atan2(R(1, 0), R(0, 0));
@@ -189,23 +197,26 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
 
   // 2. Grasp across the principal axis, release, look again from the same pose; repeat until
   // the last release moved the part less than the threshold (improved) or once (paper).
+  // Heights of the tool point: the fingertips (reach_open_ / reach_close_ beyond it) stay
+  // approach_height_m over a part's top above it, and fingertip_clearance_m over the surface the
+  // part stands on when grasping.
   Eigen::Vector2d grasp_xy = b->centroid_W;
   double yaw_g = GraspYaw(perception_.PrincipalAngle(*b), p_.closing_axis, look_yaw);
-  const double height = std::max(0.002, b->top_z_W - table_z);
-  const double depth = std::min(p_.grasp_depth_m, 0.6 * height);
+  const double height = std::max(0.002, b->step_m);
   double top_z = b->top_z_W;
+  double grasp_z = GraspToolZ(b->top_z_W - b->step_m);
   Eigen::Vector2d shift = Eigen::Vector2d::Zero();
   Blob last = *b;
   const int final_at = p_.regrasp_until_settled ? p_.max_grasps : 2;
   if (observer_) observer_->OnEvent(TaskEvent::kBeforeFirstGrasp, a);
   auto descend_and_close = [&](bool* held) -> Move {
-    const double approach_z = top_z + p_.approach_height_m;
-    if (Move m = MoveFree(FlangeForTool({grasp_xy.x(), grasp_xy.y(), approach_z}, yaw_g, cell_.X_FT),
+    if (Move m = MoveFree(FlangeForTool({grasp_xy.x(), grasp_xy.y(), AboveToolZ(top_z)}, yaw_g,
+                                        cell_.X_FT),
                           &a, "approach_object");
         m != Move::kOk) {
       return m;
     }
-    if (Move m = MoveLine(FlangeForTool({grasp_xy.x(), grasp_xy.y(), top_z - depth}, yaw_g, cell_.X_FT),
+    if (Move m = MoveLine(FlangeForTool({grasp_xy.x(), grasp_xy.y(), grasp_z}, yaw_g, cell_.X_FT),
                           &a, "descend_object");
         m != Move::kOk) {
       return m;
@@ -219,8 +230,7 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
     bool held = false;
     if (descend_and_close(&held) != Move::kOk) return;
     Open();
-    if (MoveLine(FlangeForTool({grasp_xy.x(), grasp_xy.y(), top_z + p_.approach_height_m}, yaw_g,
-                               cell_.X_FT),
+    if (MoveLine(FlangeForTool({grasp_xy.x(), grasp_xy.y(), AboveToolZ(top_z)}, yaw_g, cell_.X_FT),
                  &a, "lift_empty") != Move::kOk) {
       return;
     }
@@ -236,6 +246,7 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
     a.slip_measured_W = shift;
     last = *again;
     top_z = again->top_z_W;
+    grasp_z = GraspToolZ(again->top_z_W - again->step_m);
     if (!p_.regrasp_until_settled || shift.norm() <= p_.regrasp_threshold_m) break;
     // It moved: centre the next grasp on where it is now.
     grasp_xy = again->centroid_W;
@@ -247,14 +258,12 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
   // from the tool point.
   bool held = false;
   if (descend_and_close(&held) != Move::kOk) return;
-  const double grasp_z = top_z - depth;
   if (!held) {
     a.status = AttemptStatus::kGraspLost;
     a.stage = "grasp";
     Open();
-    MoveLine(FlangeForTool({grasp_xy.x(), grasp_xy.y(), top_z + p_.approach_height_m}, yaw_g,
-                           cell_.X_FT),
-             &a, "lift_empty");
+    MoveLine(FlangeForTool({grasp_xy.x(), grasp_xy.y(), AboveToolZ(top_z)}, yaw_g, cell_.X_FT), &a,
+             "lift_empty");
     if (a.status == AttemptStatus::kPlanner || a.status == AttemptStatus::kArmStopped) {
       a.status = AttemptStatus::kGraspLost;  // the grasp was the first failure
     }
@@ -267,8 +276,7 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
   }
   placed_[obj] = true;  // no longer an obstacle where it lay
   SetObstacles(-1);
-  const double transit_z =
-      std::max(table_z + p_.transit_height_m, top_z + p_.approach_height_m);
+  const double transit_z = std::max(table_z + p_.transit_height_m, AboveToolZ(top_z));
   if (MoveLine(FlangeForTool({grasp_xy.x(), grasp_xy.y(), transit_z}, yaw_g, cell_.X_FT), &a,
                "lift") != Move::kOk) {
     return;
@@ -288,7 +296,7 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
   const double yaw_p = yaw_g + rotation;
   const Eigen::Vector2d carried = CarriedOffset(shift, yaw_g, yaw_p);
   Eigen::Vector2d target = hole.centroid_W - carried;
-  const double tool_above_bottom = grasp_z - table_z;
+  const double tool_above_bottom = grasp_z - (last.top_z_W - height);
   double release_z = hole.top_z_W + p_.release_gap_m + tool_above_bottom;
 
   // 5. Place, release, retreat; with the closed loop, look at the result and correct it.
@@ -329,6 +337,7 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
       ++a.corrections;
       grasp_xy = seen->centroid_W;
       top_z = seen->top_z_W;
+      grasp_z = GraspToolZ(seen->top_z_W - seen->step_m);  // the plate or the pocket's rim
       yaw_g = GraspYaw(perception_.PrincipalAngle(*seen), p_.closing_axis, yaw);
       bool again = false;
       if (descend_and_close(&again) != Move::kOk) return;
@@ -336,10 +345,10 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
         Open();
         break;
       }
-      const double bottom = seen->top_z_W - height;
-      const double above_bottom = (top_z - depth) - bottom;
-      if (MoveLine(FlangeForTool({grasp_xy.x(), grasp_xy.y(), top_z + p_.approach_height_m}, yaw_g,
-                                 cell_.X_FT),
+      const double above_bottom = grasp_z - (seen->top_z_W - height);
+      if (MoveLine(FlangeForTool({grasp_xy.x(), grasp_xy.y(),
+                                  std::max(table_z + p_.transit_height_m, AboveToolZ(top_z))},
+                                 yaw_g, cell_.X_FT),
                    &a, "lift_correction") != Move::kOk) {
         return;
       }
@@ -358,6 +367,11 @@ TaskReport KittingTask::Run(Rng& rng, TaskObserver* observer) {
   report_ = TaskReport{};
   planner_rng_ = rng.Derive("planner");
   const double table_z = cell_.table_top_z();
+  {
+    const int open = p_.preshape_fingers ? p_.approach_position : p_.open_position;
+    reach_open_ = motion_.FingerReach(open, open);
+    reach_close_ = motion_.FingerReach(open, p_.close_position);
+  }
 
   if (!hw_.gripper->GetStatus().gACT && !hw_.gripper->Activate(5.0)) {
     throw RuntimeFailure("the gripper did not activate");

@@ -78,10 +78,10 @@ enum class TaskEvent {
 class TaskObserver {
  public:
   virtual ~TaskObserver() = default;
-  virtual void OnFrame(const std::string& step, const PosedFrame& frame) {}
-  virtual void OnEvent(TaskEvent event, const AttemptReport& attempt) {}
+  virtual void OnFrame(const std::string& /*step*/, const PosedFrame& /*frame*/) {}
+  virtual void OnEvent(TaskEvent /*event*/, const AttemptReport& /*attempt*/) {}
   /// After each attempt, before the next begins.
-  virtual void OnAttempt(const AttemptReport& attempt) {}
+  virtual void OnAttempt(const AttemptReport& /*attempt*/) {}
 };
 
 class KittingTask {
@@ -104,6 +104,10 @@ class KittingTask {
   bool Close();
   void Open();
   double CurrentYaw();
+  /// Tool point height that keeps the open fingertips approach_height_m over a top at top_z.
+  double AboveToolZ(double top_z) const;
+  /// Tool point height of a grasp: the closing fingertips fingertip_clearance_m over support_z.
+  double GraspToolZ(double support_z) const;
   void Attempt(int object, AttemptReport& a);
   void SetObstacles(int skip_object);
 
@@ -115,6 +119,7 @@ class KittingTask {
   TaskObserver* observer_ = nullptr;
   TaskReport report_;
   std::vector<bool> placed_;
+  double reach_open_ = 0.0, reach_close_ = 0.0;  // fingers beyond the tool point (Motion)
   Rng planner_rng_{0};
 };
 

@@ -47,7 +47,11 @@ class Motion {
   /// The part in the gripper (outline in W at the current flange pose X_WF), or none.
   virtual void SetHeld(const std::optional<PerceivedObstacle>& held, const Pose& X_WF) = 0;
   /// The finger position command (0 open .. 255 closed) the collision model should assume.
-  virtual void SetFingerPosition(int position) {}
+  virtual void SetFingerPosition(int position) = 0;
+  /// How far beyond the tool point, along the tool axis, the fingers reach at any position
+  /// between `from` and `to` (position counts, no contact): the task keeps the fingertips, not
+  /// the tool point, clear of a part's top and of the surface it stands on.
+  virtual double FingerReach(int from, int to) = 0;
 };
 
 }  // namespace kittwin::task

@@ -1,6 +1,7 @@
 #include "task/planning_motion.h"
 
 #include "common/error.h"
+#include "robot/gripper_geometry.h"
 #include "robot/gripper_kinematics.h"
 #include "robot/urdf_loader.h"
 
@@ -124,6 +125,10 @@ void PlanningMotion::SetObstacles(const std::vector<PerceivedObstacle>& obstacle
 
 void PlanningMotion::SetFingerPosition(int position) {
   scene_->SetGripperJoints(robot::GripperJointsAt(position, robot::GripperMode::kBasic).Named());
+}
+
+double PlanningMotion::FingerReach(int from, int to) {
+  return robot::FingerEnvelopeOf(gripper_, from, to, robot::GripperMode::kBasic).reach_m;
 }
 
 void PlanningMotion::SetHeld(const std::optional<PerceivedObstacle>& held, const Pose& X_WF) {

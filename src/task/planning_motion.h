@@ -32,6 +32,7 @@ class PlanningMotion : public Motion {
   void SetObstacles(const std::vector<PerceivedObstacle>& obstacles) override;
   void SetHeld(const std::optional<PerceivedObstacle>& held, const Pose& X_WF) override;
   void SetFingerPosition(int position) override;
+  double FingerReach(int from, int to) override;
 
   planning::CollisionScene& collision_scene() { return *scene_; }
 

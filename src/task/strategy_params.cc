@@ -76,7 +76,8 @@ StrategyParams StrategyParams::Build(const std::string& strategy, const ParamSet
   s.overview_height_m = p.Double("overview_height_m", s.overview_height_m, 0.2, 3.0);
   s.transit_height_m = p.Double("transit_height_m", s.transit_height_m, 0.05, 1.5);
   s.approach_height_m = p.Double("approach_height_m", s.approach_height_m, 0.005, 0.5);
-  s.grasp_depth_m = p.Double("grasp_depth_m", s.grasp_depth_m, 0.0, 0.2);
+  s.fingertip_clearance_m =
+      p.Double("fingertip_clearance_m", s.fingertip_clearance_m, 0.0, 0.1);
   s.release_gap_m = p.Double("release_gap_m", s.release_gap_m, -0.05, 0.1);
   s.search_radius_m = p.Double("search_radius_m", s.search_radius_m, 0.001, 0.5);
   s.parts_view = Text(p, "parts_view", s.parts_view);

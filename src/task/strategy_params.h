@@ -31,8 +31,9 @@ struct StrategyParams {
   double close_look_height_m = 0.66;  // camera above the table top for close looks
   double overview_height_m = 0.95;    // camera above the table top when no view is named
   double transit_height_m = 0.30;     // tool point above the table top between stations
-  double approach_height_m = 0.06;    // tool point above an object's top before descending
-  double grasp_depth_m = 0.012;       // tool point below the object's top when grasping
+  double approach_height_m = 0.04;    // fingertips above an object's top before descending
+  double fingertip_clearance_m = 0.008;  // fingertips above the surface a part stands on when
+                                         //   grasping (the fingers' lowest point over the closing)
   double release_gap_m = 0.003;       // part bottom above the box top when released
   double search_radius_m = 0.04;      // a close look accepts the blob nearest the expected point
   std::string parts_view = "parts_overview";

@@ -6,3 +6,5 @@ kittwin_add_test(ur10_kinematics_test SOURCES ur10_kinematics_test.cc DEPS kittw
                  LABELS unit)
 kittwin_add_test(gripper_kinematics_test SOURCES gripper_kinematics_test.cc DEPS kittwin_robot
                  LABELS unit)
+kittwin_add_test(gripper_geometry_test SOURCES gripper_geometry_test.cc DEPS kittwin_robot
+                 LABELS unit)

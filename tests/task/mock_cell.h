@@ -347,6 +347,9 @@ class MockMotion : public Motion {
   void SetHeld(const std::optional<PerceivedObstacle>& h, const Pose&) override {
     held = h.has_value();
   }
+  void SetFingerPosition(int position) override { finger_positions.push_back(position); }
+  double FingerReach(int, int) override { return 0.0; }  // the fake's fingers end at the tool point
+  std::vector<int> finger_positions;
 
  private:
   MotionPlan Plan(const robot::JointVector& q, const Pose& X_WF) {

@@ -1,0 +1,28 @@
+// Where the 3-finger gripper's phalanges are over a closing motion, from its URDF's collision
+// geometry and the data sheet's no-contact closing table (gripper_kinematics.h): how far they
+// reach beyond the tool point along the tool axis and how far out from it they spread. The task
+// uses it to put the fingertips (not the tool point) at a clearance over a part's top or the
+// table; it is the robot's own geometry, not anything measured in a world.
+#pragma once
+
+#include <string>
+
+#include "robot/gripper_kinematics.h"
+#include "robot/robot_model.h"
+
+namespace kittwin::robot {
+
+struct FingerEnvelope {
+  double reach_m = 0.0;   // deepest point of any phalanx beyond the tool point (tool axis z)
+  double radius_m = 0.0;  // farthest point of any phalanx from the tool axis
+};
+
+/// The envelope of every collision shape of the links named "finger_*" over the closing motion
+/// p_from..p_to (position counts 0..255, sampled every count and at both ends) in `mode`. Box
+/// corners are exact; cylinders and spheres count by their bounding boxes. InputError when the
+/// model has no link `tool_link`.
+FingerEnvelope FingerEnvelopeOf(const RobotModel& gripper, double p_from, double p_to,
+                                GripperMode mode = GripperMode::kBasic,
+                                const std::string& tool_link = "tool_point");
+
+}  // namespace kittwin::robot
