@@ -1,5 +1,9 @@
 #include "vision/pipeline.h"
 
+#include <atomic>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <opencv2/imgproc.hpp>
 
 #include "common/error.h"
@@ -38,6 +42,32 @@ std::vector<Eigen::Vector2d> PlanarOutline(const Detection& d) {
 }
 
 Pipeline::Pipeline(VisionParams p) : p_(std::move(p)) {}
+
+namespace {
+
+// KITTWIN_VISION_DUMP_DIR=DIR: every frame Detect sees is written to DIR/NNNN_<view>/
+// (depth.png, camera.json, detections.txt), so a frame seen inside the task can be replayed
+// with `kittwin vision`.
+void DumpFrame(const PosedFrame& frame, const std::vector<ViewKind>& views,
+               const DetectionResult& r) {
+  static const char* dir = std::getenv("KITTWIN_VISION_DUMP_DIR");
+  if (!dir || !*dir) return;
+  static std::atomic<int> counter{0};
+  char name[64];
+  std::snprintf(name, sizeof(name), "%04d_%s", counter++,
+                views.size() == 1 ? ToString(views[0]) : "both");
+  const std::filesystem::path sub = std::filesystem::path(dir) / name;
+  std::filesystem::create_directories(sub);
+  WritePosedFrame(frame, sub);
+  std::ofstream txt(sub / "detections.txt");
+  for (const auto& d : r.detections) {
+    txt << ToString(d.view) << " " << d.id << " centroid " << d.centroid_W.x() << " "
+        << d.centroid_W.y() << " plane " << d.plane_z_W << " area " << d.area_m2 << "\n";
+  }
+  for (const auto& j : r.rejected) txt << "rejected " << j.rule << " " << j.detail << "\n";
+}
+
+}  // namespace
 
 DetectionResult Pipeline::Detect(const PosedFrame& frame, ViewKind view, DebugSink* debug,
                                  int first_id) const {
@@ -103,6 +133,7 @@ DetectionResult Pipeline::DetectViews(const PosedFrame& frame, const std::vector
     for (auto& d : res.detections) out.detections.push_back(std::move(d));
     for (auto& r : res.rejected) out.rejected.push_back(std::move(r));
   }
+  DumpFrame(frame, views, out);
   return out;
 }
 

@@ -4,6 +4,8 @@
 // simulator: input is a PosedFrame (uint16 mm depth, intrinsics, X_WC); outputs are in W (m).
 // VisionParams::FromParamSet reads the scene's whole vision: section and throws InputError on
 // an unknown key or a bad value. Expected outcomes (nothing found) are empty results.
+// KITTWIN_VISION_DUMP_DIR=DIR makes Detect write every frame it sees (with its detections) to
+// DIR/NNNN_<view>/, to replay a frame seen inside the task with `kittwin vision`.
 #pragma once
 
 #include <vector>
