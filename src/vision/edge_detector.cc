@@ -31,10 +31,16 @@ EdgeDetector::Result EdgeDetector::Apply(
   KITTWIN_DEMAND(depth_mm.type() == CV_16UC1 && keep_raw.size() == depth_mm.size());
   Result r;
   // Fill no-data pixels with the largest (farthest) depth within fill_px.
+  // The farthest depth is taken from a 3x3 median of the frame, not from the frame itself: the
+  // sensor's flying pixels at depth steps (single pixels 30-90 mm beyond the far side, often
+  // next to a shadow) would otherwise be spread over the whole shadow, and the pit they make
+  // draws its own edge ring that breaks the part's outline (close views, where shadows are
+  // wider in pixels).
   cv::Mat1w d = depth_mm.clone();
   if (p_.fill_px > 0) {
-    cv::Mat1w grown;
-    cv::dilate(d, grown,
+    cv::Mat1w despeckled, grown;
+    cv::medianBlur(d, despeckled, 3);
+    cv::dilate(despeckled, grown,
                cv::getStructuringElement(cv::MORPH_RECT, {2 * p_.fill_px + 1, 2 * p_.fill_px + 1}));
     grown.copyTo(d, d == 0);
   }

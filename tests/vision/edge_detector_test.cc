@@ -1,5 +1,6 @@
 // Edge detector: a depth step gives a closed Canny edge at the step, a noisy flat plane gives
-// none, edges at filtered-out points are dropped, and no-data pixels are filled from the far side.
+// none, edges at filtered-out points are dropped, and no-data pixels are filled from the far side
+// (not from flying pixels).
 #include "vision/edge_detector.h"
 
 #include <gtest/gtest.h>
@@ -58,6 +59,31 @@ TEST(EdgeDetectorTest, NoDataIsFilledWithTheFarSide) {
   EXPECT_EQ(r.depth_filled(30, 50), 900);
   EXPECT_EQ(r.depth_filled(30, 53), 900);
   EXPECT_EQ(r.depth_filled(30, 49), 860);
+}
+
+// The sensor's flying pixels: single points far beyond the table inside a shadow. The fill
+// takes the far side from a 3x3 median, so they are not spread over the shadow (the pit they made
+// drew its own edge ring and broke the part's outline in close views).
+TEST(EdgeDetectorTest, FlyingPixelsInAShadowAreNotSpread) {
+  cv::Mat1w d(60, 80, uint16_t{900});
+  d(cv::Rect(30, 20, 20, 20)) = 860;
+  d(cv::Rect(50, 20, 4, 20)) = 0;
+  d(30, 52) = 960;  // 60 mm beyond the table, alone in the shadow
+  d(25, 51) = 990;
+  d(35, 54) = 950;  // at the shadow's rim
+  EdgeDetector::Params p;
+  p.median_px = 1;
+  const auto r = EdgeDetector(p).Apply(d, cv::Mat1b(d.size(), uint8_t{255}));
+  EXPECT_EQ(r.depth_filled(30, 50), 900);
+  EXPECT_EQ(r.depth_filled(26, 51), 900);
+  EXPECT_EQ(r.depth_filled(34, 53), 900);
+  const auto full = EdgeDetector().Apply(d, cv::Mat1b(d.size(), uint8_t{255}));
+  std::vector<std::vector<cv::Point>> c;
+  std::vector<cv::Vec4i> h;
+  cv::findContours(full.kept.clone(), c, h, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE);
+  int holes = 0;
+  for (const auto& e : h) holes += e[3] >= 0;
+  EXPECT_EQ(holes, 1);
 }
 
 TEST(EdgeDetectorTest, ParamsAreChecked) {

@@ -2,8 +2,9 @@
 // Carmine (render + sensor model, noise on, arm and gripper placed by IK, as `kittwin render`):
 // 50 random layouts (benchmark iterations 0-49 of scenes/paper_cell.yaml): all 7 parts and all
 // 7 pockets detected with nothing spurious, matching correct in `paper` and `global` modes; from
-// close top views (camera 0.6 m above each overview detection, as the task moves there):
-// centroid, PCA axis and robust ICP rotation against the truth. Truth is used for scoring only.
+// close top views (camera straight above each overview detection with the overview's yaw, as
+// the task moves there, 0.60 m above the detected top and 0.62 m above the table): centroid, PCA
+// axis and robust ICP rotation against the truth. Truth is used for scoring only.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -228,15 +229,16 @@ const Detection* Central(const std::vector<Detection>& v, const PosedFrame& f) {
   return best;
 }
 
-// DISABLED: on rendered close views a few outlines are still off (the rectangle No.6 missed by
-// an unclosed edge ring, gear centroids 3-5 mm off): see docs/architecture.md ## Vision.
-TEST(RenderedFramesTest, DISABLED_CloseTopViews) {
+TEST(RenderedFramesTest, CloseTopViews) {
   Cell& cell = TheCell();
   const auto& s = cell.scene();
   const Pipeline pipe(cell.params());
   const scene::View* po = s.FindView("parts_overview");
   const scene::View* bo = s.FindView("box_overview");
-  const int n = Layouts(50) >= 50 ? 3 : std::max(1, Layouts(50) / 10);
+  // KITTWIN_VISION_CLOSE_LAYOUTS=N checks N layouts (default 3).
+  const char* nc = std::getenv("KITTWIN_VISION_CLOSE_LAYOUTS");
+  const int n = nc ? std::max(1, std::atoi(nc))
+                   : (Layouts(50) >= 50 ? 3 : std::max(1, Layouts(50) / 10));
   std::vector<std::vector<double>> sym(s.parts.size());
   std::vector<const scene::Pocket*> pocket(s.parts.size(), nullptr);
   for (const auto& p : s.box.pockets) {
@@ -260,45 +262,57 @@ TEST(RenderedFramesTest, DISABLED_CloseTopViews) {
       for (const auto& d : holes)
         if (Nearest(d, t.pockets) == static_cast<int>(i)) hd = &d;
       ASSERT_TRUE(od && hd) << s.parts[i].name;
-      // The second look: 0.6 m above the detection, looking straight down.
-      const Pose X_p = PoseFromXyzRpy(od->centroid_W.x(), od->centroid_W.y(), od->plane_z_W + 0.60,
-                                      M_PI, 0, 0);
-      const Pose X_h = PoseFromXyzRpy(hd->centroid_W.x(), hd->centroid_W.y(), hd->plane_z_W + 0.60,
-                                      M_PI, 0, -M_PI / 2);
+      // The second look, as the task moves there: straight above the detection, looking down
+      // with the overview's yaw (the arm keeps its wrist orientation, so no link enters the
+      // view), 0.60 m above the detected top / pocket plate and 0.62 m above the table
+      // (strategy close_look_height_m: the part tops are then 0.58-0.60 m from the sensor).
+      for (const bool above_table : {false, true}) {
+      const double zo = above_table ? s.table_top_z() + 0.62 : od->plane_z_W + 0.60;
+      const double zh = above_table ? s.table_top_z() + 0.62 : hd->plane_z_W + 0.60;
+      Pose X_p = Pose::Identity(), X_h = Pose::Identity();
+      X_p.linear() = po->X_WC.linear();
+      X_p.translation() = Eigen::Vector3d(od->centroid_W.x(), od->centroid_W.y(), zo);
+      X_h.linear() = bo->X_WC.linear();
+      X_h.translation() = Eigen::Vector3d(hd->centroid_W.x(), hd->centroid_W.y(), zh);
+      const std::string look = above_table ? " (0.62 m above the table)" : " (0.60 m above)";
       const PosedFrame fp = cell.Capture(l, X_p, sensor);
       const PosedFrame fh = cell.Capture(l, X_h, sensor);
-      auto sink = it == 0 ? Sink("close_" + s.parts[i].name) : nullptr;
+      auto sink = it == 0 ? Sink("close_" + s.parts[i].name + (above_table ? "_task" : "")) : nullptr;
       const auto cp = pipe.Detect(fp, ViewKind::kObjects, sink.get()).detections;
       const auto ch = pipe.Detect(fh, ViewKind::kHoles, sink.get(), 100).detections;
       const Detection* o = Central(cp, fp);
       const Detection* h = Central(ch, fh);
-      ASSERT_TRUE(o && h) << s.parts[i].name;
+      ASSERT_TRUE(o && h) << s.parts[i].name << look;
       const double ce = (o->centroid_W.head<2>() - t.parts[i]).norm();
-      EXPECT_LT(ce, 0.0015) << s.parts[i].name << " layout " << it;
+      EXPECT_LT(ce, 0.0015) << s.parts[i].name << " layout " << it << look;
       worst_c = std::max(worst_c, ce);
+      if (std::getenv("KITTWIN_VISION_VERBOSE"))
+        std::printf("  layout %d %s%s: centroid %.2f mm\n", it, s.parts[i].name.c_str(), look.c_str(), ce * 1000);
       // PCA axis of elongated parts against the truth footprint's axis.
       std::vector<Eigen::Vector2d> fpW;
       for (const auto& p : s.parts[i].footprint.outer) fpW.push_back((t.X_WP[i] * Eigen::Vector3d(p.x(), p.y(), 0)).head<2>());
       const Axis truth_axis = Pca().Compute(fpW);
       if (truth_axis.ratio < 0.5) {
-        ASSERT_TRUE(o->has_axis) << s.parts[i].name;
+        ASSERT_TRUE(o->has_axis) << s.parts[i].name << look;
         const double e = std::abs(std::remainder(o->angle_rad - truth_axis.angle_rad, M_PI));
-        EXPECT_LT(e, 2 * M_PI / 180) << s.parts[i].name << " layout " << it;
+        EXPECT_LT(e, 2 * M_PI / 180) << s.parts[i].name << " layout " << it << look;
         worst_axis = std::max(worst_axis, e);
         ++checked_axes;
       }
       const IcpResult r = pipe.HoleRotation(*o, *h, IcpMode::kRobust, sink.get());
       if (s.parts[i].rotationally_symmetric) {
-        EXPECT_TRUE(r.symmetric) << s.parts[i].name;
+        EXPECT_TRUE(r.symmetric) << s.parts[i].name << look;
         EXPECT_EQ(r.angle_rad, 0.0);
         continue;
       }
       const double truth = WrapPi(Yaw(t.X_WH[i] * pocket[i]->X_HP) - Yaw(t.X_WP[i]));
       double e = 1e9;
       for (double a : sym[i]) e = std::min(e, std::abs(WrapPi(r.angle_rad - truth - a)));
-      EXPECT_LT(e, 1.5 * M_PI / 180) << s.parts[i].name << " layout " << it << " rms " << r.rms_m;
+      EXPECT_LT(e, 1.5 * M_PI / 180) << s.parts[i].name << " layout " << it << look << " rms "
+                                     << r.rms_m;
       worst_icp = std::max(worst_icp, e);
       ++checked_icp;
+      }
     }
   }
   std::printf("rendered close views, %d layouts: centroid worst %.2f mm; PCA worst %.2f deg (%d "
