@@ -10,7 +10,11 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <memory>
+#include <sstream>
+#include <unistd.h>
+#include <opencv2/core/utility.hpp>
 
 #include "common/rng.h"
 #include "hw/sim/sim_camera.h"
@@ -18,6 +22,7 @@
 #include "render/sensor_model.h"
 #include "scene/layout.h"
 #include "scene/scene.h"
+#include "vision/frame_io.h"
 #include "vision/icp.h"
 #include "vision/pipeline.h"
 
@@ -319,6 +324,65 @@ TEST(RenderedFramesTest, CloseTopViews) {
               "elongated); ICP robust worst %.2f deg (%d)\n",
               n, worst_c * 1000, worst_axis * 180 / M_PI, checked_axes, worst_icp * 180 / M_PI,
               checked_icp);
+}
+
+// Determinism: one frame gives the same detections (outlines, centroids, rejections) every
+// time, in any order of frames, with OpenCV's thread pool or one thread, and after a round trip
+// through the recorded-frame files (what `kittwin vision` replays). Different noise draws of one
+// view (the task's look and look again) all find the part.
+TEST(RenderedFramesTest, SameFrameSameDetections) {
+  Cell& cell = TheCell();
+  const auto& s = cell.scene();
+  const Pipeline pipe(cell.params());
+  const scene::Layout l = cell.LayoutOf(0);
+  const Truth t = TruthOf(s, l);
+  const scene::View* po = s.FindView("parts_overview");
+  ASSERT_TRUE(po);
+  Rng sensor = Rng::ForIteration(s.seed, 0).Derive("sensor");
+  std::vector<PosedFrame> frames = {cell.Capture(l, po->X_WC, sensor)};
+  for (size_t i = 0; i < s.parts.size(); ++i) {
+    Pose X = po->X_WC;
+    X.translation() = Eigen::Vector3d(t.parts[i].x(), t.parts[i].y(), s.table_top_z() + 0.62);
+    frames.push_back(cell.Capture(l, X, sensor));
+  }
+  auto key = [](const DetectionResult& r) {
+    std::ostringstream ss;
+    ss.precision(17);
+    for (const auto& d : r.detections) {
+      ss << d.id << " " << d.centroid_W.transpose() << " " << d.area_m2 << " " << d.angle_rad;
+      for (const auto& p : d.contour) ss << " " << p.x << "," << p.y;
+      ss << "\n";
+    }
+    for (const auto& j : r.rejected) ss << j.rule << " " << j.detail << " " << j.contour.size() << "\n";
+    return ss.str();
+  };
+  std::vector<std::string> first;
+  for (const auto& f : frames) first.push_back(key(pipe.Detect(f, ViewKind::kObjects)));
+  const int threads = cv::getNumThreads();
+  for (int round = 0; round < 3; ++round) {
+    cv::setNumThreads(round == 1 ? 1 : threads);
+    for (size_t k = frames.size(); k-- > 0;) {
+      EXPECT_EQ(key(pipe.Detect(frames[k], ViewKind::kObjects)), first[k]) << "frame " << k << " round " << round;
+    }
+  }
+  cv::setNumThreads(threads);
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("kittwin_vision_determinism_" + std::to_string(::getpid()));
+  WritePosedFrame(frames[3], dir);
+  const PosedFrame back = ReadPosedFrame(dir / "depth.png", dir / "camera.json");
+  std::filesystem::remove_all(dir);
+  EXPECT_EQ(key(pipe.Detect(back, ViewKind::kObjects)), first[3]);
+  // Fresh noise, same poses: every close look still finds its part within 1.5 mm.
+  for (int draw = 0; draw < 3; ++draw) {
+    for (size_t i = 0; i < s.parts.size(); ++i) {
+      const PosedFrame f = cell.Capture(l, frames[i + 1].X_WC, sensor);
+      const auto det = pipe.Detect(f, ViewKind::kObjects).detections;
+      const Detection* o = Central(det, f);
+      ASSERT_TRUE(o) << s.parts[i].name << " draw " << draw;
+      EXPECT_LT((o->centroid_W.head<2>() - t.parts[i]).norm(), 0.0015)
+          << s.parts[i].name << " draw " << draw;
+    }
+  }
 }
 
 }  // namespace
