@@ -1,9 +1,8 @@
 #include "vision/icp.h"
 
-#include <Eigen/LU>
-#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <Eigen/Cholesky>
 #include <limits>
 #include <opencv2/imgproc.hpp>
 
@@ -25,10 +24,13 @@ Eigen::Vector2d Mean(const std::vector<Eigen::Vector2d>& pts) {
   return pts.empty() ? m : Eigen::Vector2d(m / static_cast<double>(pts.size()));
 }
 
-// Nearest target point by lookup: a distance transform with labels over a fine grid.
+// Nearest target point by lookup: a distance transform with labels over a fine grid gives the
+// nearest target sample of every cell (stored per cell), then the exact nearest point is found
+// on the outline's six segments around that sample (target = a closed resampled outline).
 class NearestGrid {
  public:
-  NearestGrid(const std::vector<Eigen::Vector2d>& target, double cell) : target_(target), cell_(cell) {
+  NearestGrid(const std::vector<Eigen::Vector2d>& target, double cell)
+      : inv_cell_(1.0 / cell) {
     Eigen::Vector2d lo = target[0], hi = target[0];
     for (const auto& p : target) {
       lo = lo.cwiseMin(p);
@@ -39,69 +41,96 @@ class NearestGrid {
     cols_ = static_cast<int>((hi.x() - lo.x() + 2 * margin) / cell) + 1;
     rows_ = static_cast<int>((hi.y() - lo.y() + 2 * margin) / cell) + 1;
     cv::Mat1b src(rows_, cols_, uint8_t{255});
-    for (size_t i = 0; i < target.size(); ++i) {
-      const auto [x, y] = Cell(target[i]);
-      src(y, x) = 0;
-    }
-    cv::Mat dist;
-    cv::distanceTransform(src, dist, labels_, cv::DIST_L2, cv::DIST_MASK_5, cv::DIST_LABEL_PIXEL);
-    // Label -> target index: labels number the zero pixels in scan order.
-    label_to_index_.assign(static_cast<size_t>(cv::countNonZero(src == 0)) + 1, 0);
     std::vector<int> pixel_index(static_cast<size_t>(rows_) * cols_, -1);
     for (size_t i = 0; i < target.size(); ++i) {
-      const auto [x, y] = Cell(target[i]);
-      pixel_index[static_cast<size_t>(y) * cols_ + x] = static_cast<int>(i);
+      const int c = Cell(target[i]);
+      src(c / cols_, c % cols_) = 0;
+      pixel_index[c] = static_cast<int>(i);
     }
+    cv::Mat dist, labels;
+    cv::distanceTransform(src, dist, labels, cv::DIST_L2, cv::DIST_MASK_5, cv::DIST_LABEL_PIXEL);
+    // Label -> target index: labels number the zero pixels in scan order.
+    std::vector<int> label_to_index(static_cast<size_t>(target.size()) + 2, 0);
     for (int y = 0; y < rows_; ++y) {
       for (int x = 0; x < cols_; ++x) {
         if (src(y, x) == 0) {
-          const int label = labels_.at<int>(y, x);
-          if (label >= 0 && label < static_cast<int>(label_to_index_.size())) {
-            label_to_index_[label] = pixel_index[static_cast<size_t>(y) * cols_ + x];
+          const int label = labels.at<int>(y, x);
+          if (label >= 0 && label < static_cast<int>(label_to_index.size())) {
+            label_to_index[label] = pixel_index[static_cast<size_t>(y) * cols_ + x];
           }
         }
       }
     }
-  }
-  // The grid gives the nearest target sample to within a cell; the exact nearest point is then
-  // found on the outline's segments around that sample (target = a closed resampled outline).
-  Eigen::Vector2d Nearest(const Eigen::Vector2d& p) const {
-    const auto [x, y] = Cell(p);
-    const int label = labels_.at<int>(y, x);
-    const int idx = (label >= 0 && label < static_cast<int>(label_to_index_.size()))
-                        ? std::max(0, label_to_index_[label])
-                        : 0;
-    const int n = static_cast<int>(target_.size());
-    Eigen::Vector2d best = target_[idx];
-    double bd = (best - p).squaredNorm();
-    for (int k = -3; k < 3; ++k) {
-      const Eigen::Vector2d& a = target_[((idx + k) % n + n) % n];
-      const Eigen::Vector2d& b = target_[((idx + k + 1) % n + n) % n];
+    index_.resize(static_cast<size_t>(rows_) * cols_);
+    for (int y = 0; y < rows_; ++y) {
+      const int* l = labels.ptr<int>(y);
+      for (int x = 0; x < cols_; ++x) {
+        const int label = l[x];
+        index_[static_cast<size_t>(y) * cols_ + x] =
+            (label >= 0 && label < static_cast<int>(label_to_index.size()))
+                ? std::max(0, label_to_index[label])
+                : 0;
+      }
+    }
+    // Segments idx-3 .. idx+2 around sample idx are segs_[idx .. idx+5].
+    const int n = static_cast<int>(target.size());
+    segs_.resize(n + 6);
+    for (int j = 0; j < n + 6; ++j) {
+      const Eigen::Vector2d& a = target[((j - 3) % n + n) % n];
+      const Eigen::Vector2d& b = target[((j - 2) % n + n) % n];
       const Eigen::Vector2d e = b - a;
       const double len2 = e.squaredNorm();
-      const double t = len2 > 0 ? std::clamp((p - a).dot(e) / len2, 0.0, 1.0) : 0.0;
-      const Eigen::Vector2d q = a + t * e;
+      segs_[j] = {a, e, len2 > 0 ? 1.0 / len2 : 0.0};
+    }
+    samples_ = target;
+  }
+  // `normal` (if given): the unit direction from the nearest point to p, or the nearest
+  // segment's normal when p lies on the outline.
+  Eigen::Vector2d Nearest(const Eigen::Vector2d& p, Eigen::Vector2d* normal = nullptr) const {
+    const int idx = index_[Cell(p)];
+    Eigen::Vector2d best = samples_[idx];
+    double bd = (best - p).squaredNorm();
+    int best_k = 3;  // the segment starting at the sample
+    for (int k = 0; k < 6; ++k) {
+      const Seg& s = segs_[idx + k];
+      const double t = std::clamp((p - s.a).dot(s.e) * s.inv_len2, 0.0, 1.0);
+      const Eigen::Vector2d q = s.a + t * s.e;
       const double d = (q - p).squaredNorm();
       if (d < bd) {
         bd = d;
         best = q;
+        best_k = k;
+      }
+    }
+    if (normal) {
+      if (bd > 1e-18) {
+        *normal = (p - best) / std::sqrt(bd);
+      } else {
+        const Eigen::Vector2d& e = segs_[idx + best_k].e;
+        *normal = Eigen::Vector2d(-e.y(), e.x()).normalized();
       }
     }
     return best;
   }
 
  private:
-  std::pair<int, int> Cell(const Eigen::Vector2d& p) const {
-    const int x = std::clamp(static_cast<int>(std::lround((p.x() - origin_.x()) / cell_)), 0, cols_ - 1);
-    const int y = std::clamp(static_cast<int>(std::lround((p.y() - origin_.y()) / cell_)), 0, rows_ - 1);
-    return {x, y};
+  struct Seg {
+    Eigen::Vector2d a, e;
+    double inv_len2;
+  };
+  // Row-major cell of a point, clamped to the grid (x + 0.5 truncated: round to nearest for the
+  // non-negative coordinates; negative ones clamp to 0 either way).
+  int Cell(const Eigen::Vector2d& p) const {
+    const int x = std::clamp(static_cast<int>((p.x() - origin_.x()) * inv_cell_ + 0.5), 0, cols_ - 1);
+    const int y = std::clamp(static_cast<int>((p.y() - origin_.y()) * inv_cell_ + 0.5), 0, rows_ - 1);
+    return y * cols_ + x;
   }
-  const std::vector<Eigen::Vector2d>& target_;
-  double cell_;
+  double inv_cell_;
   Eigen::Vector2d origin_;
   int cols_ = 0, rows_ = 0;
-  cv::Mat labels_;
-  std::vector<int> label_to_index_;
+  std::vector<int> index_;
+  std::vector<Seg> segs_;
+  std::vector<Eigen::Vector2d> samples_;
 };
 
 Eigen::Matrix2d Rot(double a) {
@@ -123,15 +152,20 @@ struct Run {
   int iterations = 0;
 };
 
+// Point-to-point ICP from angle0 (translation t0) until an iteration turns less than tol or
+// max_iterations; `moved` and `near` are scratch buffers of src's size.
 Run RunIcp(const std::vector<Eigen::Vector2d>& src, const NearestGrid& g, double angle0,
-           int max_iterations, double tol) {
+           const Eigen::Vector2d& t0, int max_iterations, double tol,
+           std::vector<Eigen::Vector2d>& moved, std::vector<Eigen::Vector2d>& near) {
   Run r;
   r.angle = angle0;
+  r.t = t0;
+  moved.resize(src.size());
+  near.resize(src.size());
   for (int it = 0; it < max_iterations; ++it) {
     const Eigen::Matrix2d R = Rot(r.angle);
     // Correspondences, then the 2D Kabsch step on the centred pairs.
     Eigen::Vector2d ms = Eigen::Vector2d::Zero(), mt = Eigen::Vector2d::Zero();
-    std::vector<Eigen::Vector2d> moved(src.size()), near(src.size());  // NOLINT
     for (size_t i = 0; i < src.size(); ++i) {
       moved[i] = R * src[i] + r.t;
       near[i] = g.Nearest(moved[i]);
@@ -142,15 +176,60 @@ Run RunIcp(const std::vector<Eigen::Vector2d>& src, const NearestGrid& g, double
     mt /= static_cast<double>(src.size());
     Eigen::Matrix2d H = Eigen::Matrix2d::Zero();
     for (size_t i = 0; i < src.size(); ++i) H += (moved[i] - ms) * (near[i] - mt).transpose();
-    Eigen::JacobiSVD<Eigen::Matrix2d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    Eigen::Matrix2d D = Eigen::Matrix2d::Identity();
-    if ((svd.matrixV() * svd.matrixU().transpose()).determinant() < 0) D(1, 1) = -1;
-    const Eigen::Matrix2d dR = svd.matrixV() * D * svd.matrixU().transpose();
-    const double da = std::atan2(dR(1, 0), dR(0, 0));
+    // 2D Kabsch in closed form: the rotation maximising sum q^T R p = tr(R H) turns by
+    // atan2(H01 - H10, H00 + H11) (what the SVD solution gives, without its cost).
+    const double da = std::atan2(H(0, 1) - H(1, 0), H(0, 0) + H(1, 1));
+    const Eigen::Matrix2d dR = Rot(da);
     r.angle = WrapPi(r.angle + da);
     r.t = dR * (r.t - ms) + mt;  // x' = dR (x - ms) + mt with x = R p + t
     r.iterations = it + 1;
     if (std::abs(da) < tol && (dR * ms - ms).norm() < 1e-9) break;
+  }
+  r.rms = Rms(src, g, Rot(r.angle), r.t);
+  return r;
+}
+
+// Gauss-Newton on the same error (squared distance of every source point to the target
+// outline, linearised along the normal at its nearest point: point-to-line ICP). It has the same
+// fixed points as RunIcp, reached in a few iterations instead of a slow tangential creep; the
+// robust mode's starts lie near their minimum already (sweep minima, PCA). Stops when an
+// iteration turns less than tol and moves less than a micrometre.
+Run RunPointToLine(const std::vector<Eigen::Vector2d>& src, const NearestGrid& g, double angle0,
+                   const Eigen::Vector2d& t0, int max_iterations, double tol,
+                   std::vector<Eigen::Vector2d>& moved) {
+  Run r;
+  r.angle = angle0;
+  r.t = t0;
+  moved.resize(src.size());
+  for (int it = 0; it < max_iterations; ++it) {
+    const Eigen::Matrix2d R = Rot(r.angle);
+    Eigen::Vector2d c = Eigen::Vector2d::Zero();
+    for (size_t i = 0; i < src.size(); ++i) {
+      moved[i] = R * src[i] + r.t;
+      c += moved[i];
+    }
+    c /= static_cast<double>(src.size());
+    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d b = Eigen::Vector3d::Zero();
+    for (size_t i = 0; i < src.size(); ++i) {
+      Eigen::Vector2d n;
+      const Eigen::Vector2d q = g.Nearest(moved[i], &n);
+      const Eigen::Vector2d d = moved[i] - c;
+      const Eigen::Vector3d a(n.y() * d.x() - n.x() * d.y(), n.x(), n.y());  // n . (J d), n
+      const double res = n.dot(moved[i] - q);
+      A += a * a.transpose();
+      b += a * res;
+    }
+    // A little damping keeps a flat direction (a round outline's rotation) from blowing up.
+    A.diagonal().array() += 1e-9 * (A.trace() + 1e-12);
+    const Eigen::Vector3d x = A.ldlt().solve(-b);
+    const double da = std::clamp(x(0), -0.2, 0.2);
+    const Eigen::Vector2d dt = x.tail<2>();
+    const Eigen::Matrix2d dR = Rot(da);
+    r.angle = WrapPi(r.angle + da);
+    r.t = dR * (r.t - c) + c + dt;
+    r.iterations = it + 1;
+    if (std::abs(da) < tol && dt.norm() < 1e-6) break;
   }
   r.rms = Rms(src, g, Rot(r.angle), r.t);
   return r;
@@ -175,6 +254,7 @@ Icp::Params Icp::Params::Read(const ParamSet& s) {
   p.robust_starts = s.Int("icp_robust_starts", p.robust_starts, 1, 100);
   p.symmetric_tol_m = s.Double("icp_symmetric_tol_m", p.symmetric_tol_m, 0.0, 0.1);
   p.grow_m = s.Double("icp_grow_m", p.grow_m, 0.0, 0.05);
+
   return p;
 }
 
@@ -290,10 +370,17 @@ IcpResult Icp::Align(const std::vector<Eigen::Vector2d>& object_W,
     }
     starts.push_back(0.0);
   }
-  Run best;
+  // paper: point-to-point ICP from 0; robust: point-to-line from every start. The lowest error
+  // wins; ties: the smallest rotation.
   const double tie_m = 0.05 * p_.symmetric_tol_m + 1e-5;
+  std::vector<Eigen::Vector2d> moved, near;
+  Run best;
   for (double a0 : starts) {
-    Run r = RunIcp(src, grid, a0, p_.max_iterations, p_.tolerance_rad);
+    const Run r = mode == IcpMode::kPaper
+                      ? RunIcp(src, grid, a0, Eigen::Vector2d::Zero(), p_.max_iterations,
+                               p_.tolerance_rad, moved, near)
+                      : RunPointToLine(src, grid, a0, Eigen::Vector2d::Zero(), p_.max_iterations,
+                                       p_.tolerance_rad, moved);
     ++res.starts;
     const bool better = r.rms < best.rms - tie_m ||
                         (r.rms < best.rms + tie_m && std::abs(r.angle) < std::abs(best.angle));

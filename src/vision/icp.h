@@ -2,11 +2,13 @@
 // from the two outlines (paper 3.2: the part's and the hole's clouds share no surface, their
 // contours do). Source = the object's contour_W, target = the hole's, both resampled every
 // sample_step_m along the outline and centred on their centroids (each was seen from a view
-// centred above it, as in the paper); point-to-point ICP with a 2D Kabsch (SVD) step.
-//   paper:  one start at angle 0, so it can lock into a local minimum;
+// centred above it, as in the paper). Nearest points are exact, on the target's segments.
+//   paper:  point-to-point ICP (closed-form 2D Kabsch step) from one start at angle 0, so it
+//           can lock into a local minimum;
 //   robust: the object's outline is first grown by grow_m (the clearance per side the box gives,
 //           so it has the hole's shape rather than a smaller one), then a sweep of the fit error
-//           over angle, ICP from the best minima and from the PCA axes, keeping the lowest error
+//           over angle, point-to-line ICP (Gauss-Newton on the same error: the same minima in a
+//           few iterations) from the best minima and from the PCA axes, keeping the lowest error
 //           (ties: the smallest rotation).
 // Both modes flag an outline whose fit error is flat in angle (spread below symmetric_tol_m) as
 // symmetric and return angle 0: a round part must not make the arm spin.

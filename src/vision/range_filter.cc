@@ -1,6 +1,8 @@
 #include "vision/range_filter.h"
 
+#include <algorithm>
 #include <cmath>
+#include <opencv2/core.hpp>
 #include <vector>
 
 #include "common/error.h"
@@ -15,28 +17,61 @@ RangeFilter::Params RangeFilter::Params::Read(const ParamSet& s) {
   return p;
 }
 
+namespace {
+
+// Range per mm of depth at every pixel, sqrt(1 + x^2 + y^2) on the pixel's ray; cached per
+// thread for the last intrinsics (the same camera frame after frame).
+const cv::Mat1f& RangePerDepth(const CameraIntrinsics& K) {
+  thread_local CameraIntrinsics cached{};
+  thread_local cv::Mat1f factor;
+  if (factor.empty() || cached.width != K.width || cached.height != K.height ||
+      cached.fx != K.fx || cached.fy != K.fy || cached.cx != K.cx || cached.cy != K.cy) {
+    factor.create(K.height, K.width);
+    for (int v = 0; v < K.height; ++v) {
+      const double y = (v - K.cy) / K.fy;
+      float* f = factor.ptr<float>(v);
+      for (int u = 0; u < K.width; ++u) {
+        const double x = (u - K.cx) / K.fx;
+        f[u] = static_cast<float>(std::sqrt(1.0 + x * x + y * y));
+      }
+    }
+    cached = K;
+  }
+  return factor;
+}
+
+// Range in mm (0 where there is no data).
+cv::Mat1f RangeMm(const cv::Mat& depth_mm, const CameraIntrinsics& K) {
+  KITTWIN_DEMAND(depth_mm.rows == K.height && depth_mm.cols == K.width);
+  cv::Mat1f range;
+  depth_mm.convertTo(range, CV_32F);
+  cv::multiply(range, RangePerDepth(K), range);
+  return range;
+}
+
+cv::Mat1b Between(const cv::Mat1f& range, double near_mm, double far_mm) {
+  // No data has range 0: the lower bound is at least a micrometre.
+  cv::Mat1b keep;
+  cv::inRange(range, std::max(near_mm, 1e-3), far_mm, keep);
+  return keep;
+}
+
+}  // namespace
+
 RangeFilter::Result RangeFilter::Apply(const cv::Mat& depth_mm, const CameraIntrinsics& K) const {
   KITTWIN_DEMAND(depth_mm.type() == CV_16UC1);
   Result r;
   const int W = depth_mm.cols, H = depth_mm.rows;
-  // Range in mm per pixel (0 = no data), kept in a float image; histogram in 1 mm bins.
-  cv::Mat1f range(H, W);
+  const cv::Mat1f range = RangeMm(depth_mm, K);
+  // Histogram of ranges beyond the near cut in 1 mm bins.
   constexpr int kBins = 20000;  // 20 m
   std::vector<int> hist(kBins, 0);
   const double near_mm = p_.near_cut_m * 1000.0;
+  const float near_f = static_cast<float>(near_mm);
   for (int v = 0; v < H; ++v) {
-    const uint16_t* d = depth_mm.ptr<uint16_t>(v);
-    float* rr = range.ptr<float>(v);
-    const double y = (v - K.cy) / K.fy;
+    const float* rr = range.ptr<float>(v);
     for (int u = 0; u < W; ++u) {
-      if (d[u] == 0) {
-        rr[u] = 0;
-        continue;
-      }
-      const double x = (u - K.cx) / K.fx;
-      const double rng = d[u] * std::sqrt(1.0 + x * x + y * y);
-      rr[u] = static_cast<float>(rng);
-      if (rng >= near_mm) ++hist[std::min(kBins - 1, static_cast<int>(rng))];
+      if (rr[u] > 0 && rr[u] >= near_f) ++hist[std::min(kBins - 1, static_cast<int>(rr[u]))];
     }
   }
   int acc = 0, first_bin = -1;
@@ -47,41 +82,22 @@ RangeFilter::Result RangeFilter::Apply(const cv::Mat& depth_mm, const CameraIntr
       break;
     }
   }
-  r.keep = cv::Mat1b::zeros(H, W);
-  if (first_bin < 0) return r;
+  if (first_bin < 0) {
+    r.keep = cv::Mat1b::zeros(H, W);
+    return r;
+  }
   r.first_range_m = first_bin / 1000.0;
   r.near_mm = near_mm;
   r.far_mm = (r.first_range_m + p_.beyond_first_m) * 1000.0;
-  const float lo = static_cast<float>(r.near_mm), hi = static_cast<float>(r.far_mm);
-  for (int v = 0; v < H; ++v) {
-    const float* rr = range.ptr<float>(v);
-    uint8_t* k = r.keep.ptr<uint8_t>(v);
-    for (int u = 0; u < W; ++u) {
-      if (rr[u] > 0 && rr[u] >= lo && rr[u] <= hi) {
-        k[u] = 255;
-        ++r.kept;
-      }
-    }
-  }
+  r.keep = Between(range, r.near_mm, r.far_mm);
+  r.kept = cv::countNonZero(r.keep);
   return r;
 }
 
 cv::Mat1b RangeFilter::InRange(const cv::Mat& depth_mm, const CameraIntrinsics& K, double near_mm,
                                double far_mm) {
   KITTWIN_DEMAND(depth_mm.type() == CV_16UC1);
-  cv::Mat1b keep = cv::Mat1b::zeros(depth_mm.size());
-  for (int v = 0; v < depth_mm.rows; ++v) {
-    const uint16_t* d = depth_mm.ptr<uint16_t>(v);
-    uint8_t* k = keep.ptr<uint8_t>(v);
-    const double y = (v - K.cy) / K.fy;
-    for (int u = 0; u < depth_mm.cols; ++u) {
-      if (d[u] == 0) continue;
-      const double x = (u - K.cx) / K.fx;
-      const double rng = d[u] * std::sqrt(1.0 + x * x + y * y);
-      if (rng >= near_mm && rng <= far_mm) k[u] = 255;
-    }
-  }
-  return keep;
+  return Between(RangeMm(depth_mm, K), near_mm, far_mm);
 }
 
 }  // namespace kittwin::vision
