@@ -276,11 +276,18 @@ std::vector<Eigen::Vector2d> GrowOutline(const std::vector<Eigen::Vector2d>& pol
   for (const auto& p : poly) {
     px.emplace_back(cvRound((p.x() - origin.x()) / cell), cvRound((p.y() - origin.y()) / cell));
   }
-  cv::Mat1b outside(rows, cols, uint8_t{255});
-  cv::fillPoly(outside, std::vector<std::vector<cv::Point>>{px}, cv::Scalar(0));
-  cv::Mat1f dist;
-  cv::distanceTransform(outside, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-  const cv::Mat1b grown = dist <= static_cast<float>(delta / cell);
+  cv::Mat1b inside(rows, cols, uint8_t{0});
+  cv::fillPoly(inside, std::vector<std::vector<cv::Point>>{px}, cv::Scalar(255));
+  // Cells within delta of the polygon's cells: a dilation by the disc of that radius (the same
+  // set as thresholding the exact distance transform, at a fraction of its cost).
+  const double r = delta / cell;
+  const int R = static_cast<int>(std::floor(r));
+  cv::Mat1b disc(2 * R + 1, 2 * R + 1, uint8_t{0});
+  for (int i = -R; i <= R; ++i)
+    for (int j = -R; j <= R; ++j)
+      if (i * i + j * j <= r * r) disc(i + R, j + R) = 1;
+  cv::Mat1b grown;
+  cv::dilate(inside, grown, disc, {-1, -1}, 1, cv::BORDER_CONSTANT, 0);
   std::vector<std::vector<cv::Point>> contours;
   cv::findContours(grown, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
   size_t best = 0;
