@@ -28,8 +28,8 @@ int main(int argc, char** argv) {
   CLI::App cli{"kittwin: a digital twin of a vision-based robotic kitting cell"};
   cli.require_subcommand(1);
   cli.set_version_flag("--version", "kittwin 0.1");
-  bool verbose = false;
-  cli.add_flag("-v,--verbose", verbose, "Log progress to stderr");
+  int verbose = 0;
+  cli.add_flag("-v,--verbose", verbose, "Log progress to stderr (-vv: and every grasp and preshape)");
 
   auto& registry = app::CommandRegistry();
   std::sort(registry.begin(), registry.end(),
@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
     cli.exit(e);
     return 2;
   }
-  if (verbose) SetLogLevel(LogLevel::kInfo);
+  if (verbose > 0) SetLogLevel(verbose > 1 ? LogLevel::kDebug : LogLevel::kInfo);
   try {
     for (auto& [sub, run] : runs) {
       if (sub->parsed()) return run();

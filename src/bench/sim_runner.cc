@@ -1,5 +1,7 @@
 #include "bench/sim_runner.h"
 
+#include "common/log.h"
+
 #include <chrono>
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
@@ -123,6 +125,9 @@ class TimedMotion : public task::Motion {
   }
   void SetFingerPosition(int position) override { inner_.SetFingerPosition(position); }
   double FingerReach(int from, int to) override { return inner_.FingerReach(from, to); }
+  bool IsFree(const Pose& X_WF) override {
+    return Timed(t_, [&] { return inner_.IsFree(X_WF); });
+  }
 
  private:
   task::Motion& inner_;
@@ -186,6 +191,12 @@ class Scorer : public task::TaskObserver {
     const int part = PartOf(a);
     if (part < 0) return;
     const Eigen::Vector2d xy = world_.TruePartPose(part).translation().head<2>();
+    if (e == task::TaskEvent::kFinalGraspClosed || e == task::TaskEvent::kReleased) {
+      KITTWIN_LOG(kDebug, "truth: " << scene_.parts[part].name << " at "
+                                   << world_.TruePartPose(part).translation().transpose()
+                                   << (e == task::TaskEvent::kReleased ? " when released"
+                                                                       : " when grasped"));
+    }
     if (e == task::TaskEvent::kBeforeFirstGrasp) {
       prev_ = xy;
       slip_true_.reset();
@@ -285,10 +296,8 @@ class Scorer : public task::TaskObserver {
 };
 
 // A view of the whole cell from the front right, above the table, looking at the areas.
-Pose OutsideView(const scene::Scene& s) {
-  const Eigen::Vector2d c2 = 0.5 * (s.parts_area.center() + s.box_area.center());
-  const Eigen::Vector3d target(c2.x(), c2.y(), s.table_top_z());
-  const Eigen::Vector3d eye = target + Eigen::Vector3d(1.3, -1.1, 1.0);
+// An OpenCV camera frame at `eye` looking at `target`, the world's z up in the image.
+Pose LookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
   const Eigen::Vector3d f = (target - eye).normalized();
   const Eigen::Vector3d r = f.cross(Eigen::Vector3d::UnitZ()).normalized();
   const Eigen::Vector3d d = f.cross(r);
@@ -298,6 +307,18 @@ Pose OutsideView(const scene::Scene& s) {
   X.linear().col(2) = f;
   X.translation() = eye;
   return X;
+}
+
+Pose OutsideView(const scene::Scene& s) {
+  const Eigen::Vector2d c2 = 0.5 * (s.parts_area.center() + s.box_area.center());
+  const Eigen::Vector3d target(c2.x(), c2.y(), s.table_top_z());
+  return LookAt(target + Eigen::Vector3d(1.3, -1.1, 1.0), target);
+}
+
+// The hand view: from the side and a little above, 0.5 m from the fingertips' area.
+Pose HandView(const Pose& X_WT) {
+  const Eigen::Vector3d target = X_WT.translation() - Eigen::Vector3d(0, 0, 0.09);
+  return LookAt(target + Eigen::Vector3d(0.36, -0.36, 0.12), target);
 }
 
 }  // namespace
@@ -365,16 +386,27 @@ IterationOutcome SimIterationRunner::Run(int iteration, const fs::path& run_dir,
     auto next = std::make_shared<double>(0.0);
     auto renderer = impl_->renderer;
     physics::World* world = &cell.world();
+    const int tool_link = world->FindLink("tool_point");
     const double period = 1.0 / impl_->options.outside_fps;
     cell.clock().AddController([=, &outside_frames](double t) {
       if (t + 1e-9 < *next) return;
       *next += period;
       std::vector<render::PosedMesh> meshes;
       for (const auto& b : world->VisualBodies()) meshes.push_back({b.mesh, b.X_WM, b.rgb});
-      const render::RenderedView v = renderer->Render(meshes, X_WC, K);
-      cv::Mat rgb(v.K.height, v.K.width, CV_8UC3, const_cast<uint8_t*>(v.rgb.data()));
+      // Left: the whole cell; right: the hand, followed (what a person watches a grasp with).
       cv::Mat bgr;
-      cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+      for (int panel = 0; panel < (tool_link >= 0 ? 2 : 1); ++panel) {
+        const Pose X = panel == 0 ? X_WC : HandView(world->LinkPose(tool_link));
+        const render::RenderedView v = renderer->Render(meshes, X, K);
+        cv::Mat rgb(v.K.height, v.K.width, CV_8UC3, const_cast<uint8_t*>(v.rgb.data()));
+        cv::Mat one;
+        cv::cvtColor(rgb, one, cv::COLOR_RGB2BGR);
+        if (bgr.empty()) {
+          bgr = one;
+        } else {
+          cv::hconcat(bgr, one, bgr);
+        }
+      }
       char name[32];
       std::snprintf(name, sizeof(name), "%05d.png", outside_frames++);
       cv::imwrite((dir / name).string(), bgr);

@@ -4,6 +4,7 @@
 // collisions (densely, every 1 degree). Metres, radians; X_WT in W, X_FT the tool in the flange.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,8 @@ struct CartesianResult {
   std::vector<robot::JointVector> path;     // start, then one configuration per step
   double fraction = 0.0;                    // of the line achieved before a failure
   std::string message;
+  /// On a collision: the first colliding configuration of the failing step (for diagnostics).
+  std::optional<robot::JointVector> colliding;
 };
 
 /// Moves the tool from its pose at `start` to X_WT_goal along a straight line.

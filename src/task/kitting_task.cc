@@ -110,12 +110,9 @@ KittingTask::Move KittingTask::MoveFree(const Pose& X_WF, AttemptReport* a,
 KittingTask::Move KittingTask::MoveLine(const Pose& X_WF, AttemptReport* a,
                                         const std::string& stage) {
   const robot::JointVector q = hw_.arm->GetState().q;
+  // A line is checked densely as it is made; the re-check is for sampled plans (MoveFree).
   MotionPlan plan = motion_.PlanLine(q, X_WF);
   ++a->plans;
-  if (plan.ok() && p_.check_trajectories && !motion_.Check(plan.trajectory)) {
-    plan.outcome = PlanOutcome::kNoPath;
-    plan.message = "the line failed the re-check";
-  }
   if (!plan.ok()) {
     a->status = AttemptStatus::kPlanner;
     a->planner = plan.outcome;
@@ -134,11 +131,49 @@ bool KittingTask::Close() {
   const hw::GripperStatus st = hw_.gripper->GetStatus();
   int contact = 0;
   for (int i = 0; i < 3; ++i) contact += st.gDT[i] == 2 ? 1 : 0;
+  KITTWIN_LOG(kDebug, "closed from " << opening_ << ": gSTA " << int(st.gSTA) << " gDT " << int(st.gDT[0])
+                                    << int(st.gDT[1]) << int(st.gDT[2]) << " gPO " << int(st.gPO[0]) << " "
+                                    << int(st.gPO[1]) << " " << int(st.gPO[2]));
   return contact >= 2;
 }
 
+void KittingTask::SetOpening(int position) {
+  opening_ = position;
+  reach_open_ = motion_.FingerReach(position, position);
+  reach_close_ = motion_.FingerReach(position, p_.close_position);
+  motion_.SetFingerPosition(position);
+}
+
+void KittingTask::ChooseOpening(int obj, const Blob& target, double support_z,
+                                const Eigen::Vector2d& xy, double* yaw) {
+  if (!p_.preshape_fingers) {
+    SetOpening(p_.open_position);
+    return;
+  }
+  // The target is an obstacle too: an opening whose fingers would touch it is too narrow.
+  SetObstacles(obj, PerceivedObstacle{"target", target.outline_W, support_z, target.top_z_W});
+  const double yaws[2] = {*yaw, *yaw + M_PI};  // finger A on either side of the part
+  int chosen = -1;
+  for (int p = p_.open_position; p <= std::max(p_.open_position, p_.approach_position) && chosen < 0;
+       p += p_.preshape_step) {
+    SetOpening(p);
+    for (double y : yaws) {
+      if (motion_.IsFree(FlangeForTool({xy.x(), xy.y(), GraspToolZ(support_z)}, y, cell_.X_FT)) &&
+          motion_.IsFree(FlangeForTool({xy.x(), xy.y(), AboveToolZ(target.top_z_W)}, y, cell_.X_FT))) {
+        chosen = p;
+        *yaw = y;
+        break;
+      }
+    }
+  }
+  SetObstacles(obj);
+  KITTWIN_LOG(kDebug, "preshape for object " << obj << ": " << chosen);
+  // Nothing fits: open wide and let the planner say why.
+  SetOpening(chosen >= 0 ? chosen : p_.open_position);
+}
+
 void KittingTask::Open() {
-  const int open = p_.preshape_fingers ? p_.approach_position : p_.open_position;
+  const int open = opening_;
   motion_.SetFingerPosition(open);
   hw_.gripper->Command(static_cast<uint8_t>(open), static_cast<uint8_t>(p_.grip_speed),
                        static_cast<uint8_t>(p_.grip_force));
@@ -146,9 +181,10 @@ void KittingTask::Open() {
   if (p_.settle_s > 0) hw_.clock->Sleep(p_.settle_s);
 }
 
-void KittingTask::SetObstacles(int skip_object) {
+void KittingTask::SetObstacles(int skip_object, std::optional<PerceivedObstacle> extra) {
   const double table_z = cell_.table_top_z();
   std::vector<PerceivedObstacle> obs;
+  if (extra) obs.push_back(*extra);
   for (size_t i = 0; i < report_.objects.size(); ++i) {
     if (static_cast<int>(i) == skip_object || placed_[i]) continue;
     const Blob& b = report_.objects[i];
@@ -186,7 +222,7 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
   const std::vector<Blob> close = perception_.Objects(Look("close_object"));
   std::optional<Blob> b = Nearest(close, a.object_centroid_W);
   for (const Blob& c : close) {
-    KITTWIN_LOG(kInfo, "close look at object " << obj << " (" << a.object_centroid_W.transpose()
+    KITTWIN_LOG(kDebug, "close look at object " << obj << " (" << a.object_centroid_W.transpose()
                                                << "): blob at " << c.centroid_W.transpose() << " top " << c.top_z_W);
   }
   if (!b) {
@@ -204,12 +240,17 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
   double yaw_g = GraspYaw(perception_.PrincipalAngle(*b), p_.closing_axis, look_yaw);
   const double height = std::max(0.002, b->step_m);
   double top_z = b->top_z_W;
-  double grasp_z = GraspToolZ(b->top_z_W - b->step_m);
+  double support_z = b->top_z_W - b->step_m;  // the table around it, as seen
+  double grasp_z = 0.0;                       // the tool point's height in the last grasp
   Eigen::Vector2d shift = Eigen::Vector2d::Zero();
   Blob last = *b;
   const int final_at = p_.regrasp_until_settled ? p_.max_grasps : 2;
   if (observer_) observer_->OnEvent(TaskEvent::kBeforeFirstGrasp, a);
-  auto descend_and_close = [&](bool* held) -> Move {
+  auto descend_and_close = [&](const Blob& target, bool* held) -> Move {
+    const int before = opening_;
+    ChooseOpening(obj, target, support_z, grasp_xy, &yaw_g);
+    if (opening_ != before) Open();
+    grasp_z = GraspToolZ(support_z);
     if (Move m = MoveFree(FlangeForTool({grasp_xy.x(), grasp_xy.y(), AboveToolZ(top_z)}, yaw_g,
                                         cell_.X_FT),
                           &a, "approach_object");
@@ -228,7 +269,7 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
   Open();
   while (a.grasps + 1 < final_at) {
     bool held = false;
-    if (descend_and_close(&held) != Move::kOk) return;
+    if (descend_and_close(last, &held) != Move::kOk) return;
     Open();
     if (MoveLine(FlangeForTool({grasp_xy.x(), grasp_xy.y(), AboveToolZ(top_z)}, yaw_g, cell_.X_FT),
                  &a, "lift_empty") != Move::kOk) {
@@ -246,7 +287,7 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
     a.slip_measured_W = shift;
     last = *again;
     top_z = again->top_z_W;
-    grasp_z = GraspToolZ(again->top_z_W - again->step_m);
+    support_z = again->top_z_W - again->step_m;
     if (!p_.regrasp_until_settled || shift.norm() <= p_.regrasp_threshold_m) break;
     // It moved: centre the next grasp on where it is now.
     grasp_xy = again->centroid_W;
@@ -257,7 +298,7 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
   // 3. The final grasp, from the same pose as the last one; the part's centroid is `shift` away
   // from the tool point.
   bool held = false;
-  if (descend_and_close(&held) != Move::kOk) return;
+  if (descend_and_close(last, &held) != Move::kOk) return;
   if (!held) {
     a.status = AttemptStatus::kGraspLost;
     a.stage = "grasp";
@@ -337,10 +378,10 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
       ++a.corrections;
       grasp_xy = seen->centroid_W;
       top_z = seen->top_z_W;
-      grasp_z = GraspToolZ(seen->top_z_W - seen->step_m);  // the plate or the pocket's rim
+      support_z = seen->top_z_W - seen->step_m;  // the plate around the pocket
       yaw_g = GraspYaw(perception_.PrincipalAngle(*seen), p_.closing_axis, yaw);
       bool again = false;
-      if (descend_and_close(&again) != Move::kOk) return;
+      if (descend_and_close(*seen, &again) != Move::kOk) return;
       if (!again) {
         Open();
         break;
@@ -367,11 +408,7 @@ TaskReport KittingTask::Run(Rng& rng, TaskObserver* observer) {
   report_ = TaskReport{};
   planner_rng_ = rng.Derive("planner");
   const double table_z = cell_.table_top_z();
-  {
-    const int open = p_.preshape_fingers ? p_.approach_position : p_.open_position;
-    reach_open_ = motion_.FingerReach(open, open);
-    reach_close_ = motion_.FingerReach(open, p_.close_position);
-  }
+  SetOpening(p_.open_position);
 
   if (!hw_.gripper->GetStatus().gACT && !hw_.gripper->Activate(5.0)) {
     throw RuntimeFailure("the gripper did not activate");

@@ -103,13 +103,19 @@ class KittingTask {
   std::optional<Blob> Nearest(const std::vector<Blob>& blobs, const Eigen::Vector2d& p) const;
   bool Close();
   void Open();
+  /// The finger position the hand opens to from now on, and the reaches that go with it.
+  void SetOpening(int position);
+  /// Preshape (improved): the widest opening, and finger A's side (*yaw or *yaw + pi), whose
+  /// grasp and approach poses above `target` are free with the target itself an obstacle.
+  void ChooseOpening(int obj, const Blob& target, double support_z, const Eigen::Vector2d& xy,
+                     double* yaw);
   double CurrentYaw();
   /// Tool point height that keeps the open fingertips approach_height_m over a top at top_z.
   double AboveToolZ(double top_z) const;
   /// Tool point height of a grasp: the closing fingertips fingertip_clearance_m over support_z.
   double GraspToolZ(double support_z) const;
   void Attempt(int object, AttemptReport& a);
-  void SetObstacles(int skip_object);
+  void SetObstacles(int skip_object, std::optional<PerceivedObstacle> extra = std::nullopt);
 
   const CellDescription& cell_;
   StrategyParams p_;
@@ -120,6 +126,7 @@ class KittingTask {
   TaskReport report_;
   std::vector<bool> placed_;
   double reach_open_ = 0.0, reach_close_ = 0.0;  // fingers beyond the tool point (Motion)
+  int opening_ = 0;                               // finger position the hand opens to
   Rng planner_rng_{0};
 };
 

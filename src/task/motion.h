@@ -52,6 +52,9 @@ class Motion {
   /// between `from` and `to` (position counts, no contact): the task keeps the fingertips, not
   /// the tool point, clear of a part's top and of the surface it stands on.
   virtual double FingerReach(int from, int to) = 0;
+  /// True when some inverse kinematics solution of the flange pose X_WF is collision-free with
+  /// the current obstacles, held part and finger position (a static check, nothing moves).
+  virtual bool IsFree(const Pose& X_WF) = 0;
 };
 
 }  // namespace kittwin::task

@@ -86,15 +86,15 @@ MotionPlan PlanningMotion::PlanLine(const robot::JointVector& q_start, const Pos
   }
   const planning::CartesianResult r =
       planning::PlanCartesian(scene_.get(), kin_, q_start, X_WF * cell_.X_FT, cell_.X_FT, cartesian_);
-  if (has_held_) {
-    scene_->SetAllowed("held", "table", false);
-    scene_->SetAllowed("held", "box", false);
-  }
   MotionPlan m;
   m.outcome = FromStatus(r.status);
   m.message = r.message;
-  if (!m.ok() && r.path.size() >= 1) {
-    for (const auto& [a, b] : scene_->Collisions(r.path.back())) m.message += " [" + a + " x " + b + "]";
+  if (!m.ok() && r.colliding) {
+    for (const auto& [a, b] : scene_->Collisions(*r.colliding)) m.message += " [" + a + " x " + b + "]";
+  }
+  if (has_held_) {
+    scene_->SetAllowed("held", "table", false);
+    scene_->SetAllowed("held", "box", false);
   }
   if (m.ok()) m.trajectory = planning::TimeParameterize(r.path, timing_);
   return m;
@@ -125,6 +125,12 @@ void PlanningMotion::SetObstacles(const std::vector<PerceivedObstacle>& obstacle
 
 void PlanningMotion::SetFingerPosition(int position) {
   scene_->SetGripperJoints(robot::GripperJointsAt(position, robot::GripperMode::kBasic).Named());
+}
+
+bool PlanningMotion::IsFree(const Pose& X_WF) {
+  for (const robot::JointVector& q : kin_.InverseAll(cell_.X_WR.inverse() * X_WF))
+    if (scene_->IsValid(q)) return true;
+  return false;
 }
 
 double PlanningMotion::FingerReach(int from, int to) {

@@ -33,6 +33,7 @@ class PlanningMotion : public Motion {
   void SetHeld(const std::optional<PerceivedObstacle>& held, const Pose& X_WF) override;
   void SetFingerPosition(int position) override;
   double FingerReach(int from, int to) override;
+  bool IsFree(const Pose& X_WF) override;
 
   planning::CollisionScene& collision_scene() { return *scene_; }
 

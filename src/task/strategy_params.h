@@ -23,8 +23,10 @@ struct StrategyParams {
   int max_replans = 0;
   bool closed_loop_place = false;    // look at the placed part and correct it
   int max_place_corrections = 0;
-  bool preshape_fingers = false;     // approach with the fingers part-closed (approach_position)
-  int approach_position = 110;       //   instead of wide open: a smaller hand among the parts
+  bool preshape_fingers = false;     // open the hand only as wide as the perceived scene allows:
+  int approach_position = 150;       //   the widest of open_position, +preshape_step, ... up to
+  int preshape_step = 15;            //   approach_position whose grasp pose is collision-free with
+                                     //   the target part itself an obstacle (else open_position)
   double place_tolerance_m = 0.0012;       // closed loop: centroid offset that triggers a correction
   double place_angle_tolerance_rad = 0.03;  // closed loop: rotation that triggers a correction
   // --- geometry of the moves ---

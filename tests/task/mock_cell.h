@@ -349,6 +349,7 @@ class MockMotion : public Motion {
   }
   void SetFingerPosition(int position) override { finger_positions.push_back(position); }
   double FingerReach(int, int) override { return 0.0; }  // the fake's fingers end at the tool point
+  bool IsFree(const Pose&) override { return true; }
   std::vector<int> finger_positions;
 
  private:
