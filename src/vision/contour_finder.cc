@@ -53,6 +53,20 @@ std::vector<Candidate> ContourFinder::Find(const cv::Mat1b& edges, const cv::Mat
   const HeightModel hm(K, X_WC);
   const cv::Rect image(0, 0, edges.cols, edges.rows);
   const cv::Mat k3 = cv::getStructuringElement(cv::MORPH_RECT, {3, 3});
+  // Per-candidate images are views into frame-sized per-thread buffers (no allocation per
+  // region); every filter treats its view as the whole image (BORDER_ISOLATED).
+  thread_local struct {
+    cv::Mat1b inside, eroded, grown_gap, grown_out, grown_reach, band_in, band_out, valid, feature,
+        closed, unknown;
+    cv::Mat1f height;
+  } w;
+  for (cv::Mat1b* m : {&w.inside, &w.eroded, &w.grown_gap, &w.grown_out, &w.grown_reach,
+                       &w.band_in, &w.band_out, &w.valid, &w.feature, &w.closed, &w.unknown}) {
+    m->create(edges.size());
+  }
+  w.height.create(edges.size());
+  const int iso = cv::BORDER_CONSTANT | cv::BORDER_ISOLATED;
+  const cv::Scalar morph_border = cv::morphologyDefaultBorderValue();
   std::vector<Candidate> out;
   for (size_t i = 0; i < contours.size(); ++i) {
     if (hierarchy[i][3] < 0) continue;  // outer border of an edge component
@@ -69,19 +83,25 @@ std::vector<Candidate> ContourFinder::Find(const cv::Mat1b& edges, const cv::Mat
     const int pad = std::max(p_.gap_px + p_.band_px, p_.refine_reach_px) + 2;
     cv::Rect roi = box;
     roi = cv::Rect(roi.x - pad, roi.y - pad, roi.width + 2 * pad, roi.height + 2 * pad) & image;
-    cv::Mat1b inside = cv::Mat1b::zeros(roi.size());
+    cv::Mat1b inside = w.inside(roi), eroded = w.eroded(roi), grown_gap = w.grown_gap(roi),
+              grown_out = w.grown_out(roi), grown_reach = w.grown_reach(roi),
+              band_in = w.band_in(roi), band_out = w.band_out(roi);
+    inside.setTo(0);
     cv::drawContours(inside, contours, static_cast<int>(i), cv::Scalar(255), cv::FILLED,
                      cv::LINE_8, cv::noArray(), 0, -roi.tl());
-    cv::Mat1b eroded, grown_gap, grown_out, grown_reach;
-    cv::erode(inside, eroded, k3, {-1, -1}, p_.band_px, cv::BORDER_CONSTANT, 0);
-    cv::dilate(inside, grown_gap, k3, {-1, -1}, p_.gap_px);
-    cv::dilate(grown_gap, grown_out, k3, {-1, -1}, p_.band_px);
-    const cv::Mat1b band_in = inside & ~eroded;
-    const cv::Mat1b band_out = grown_out & ~grown_gap;
+    cv::erode(inside, eroded, k3, {-1, -1}, p_.band_px, iso, 0);
+    cv::dilate(inside, grown_gap, k3, {-1, -1}, p_.gap_px, iso, morph_border);
+    cv::dilate(grown_gap, grown_out, k3, {-1, -1}, p_.band_px, iso, morph_border);
+    cv::bitwise_not(eroded, band_in);
+    cv::bitwise_and(inside, band_in, band_in);
+    cv::bitwise_not(grown_gap, band_out);
+    cv::bitwise_and(grown_out, band_out, band_out);
     std::vector<double> hin, hout;
     int total_in = 0, total_out = 0, kept_in = 0, kept_out = 0;
-    cv::Mat1f height(roi.size(), 0.f);
-    cv::Mat1b valid(roi.size(), uint8_t{0});
+    cv::Mat1f height = w.height(roi);
+    cv::Mat1b valid = w.valid(roi);
+    height.setTo(0);
+    valid.setTo(0);
     for (int y = 0; y < roi.height; ++y) {
       const uint16_t* d = depth.ptr<uint16_t>(roi.y + y);
       const uint8_t* kp = keep.ptr<uint8_t>(roi.y + y);
@@ -120,8 +140,9 @@ std::vector<Candidate> ContourFinder::Find(const cv::Mat1b& edges, const cv::Mat
     if (right_kind && cand.n_in > 0 && cand.n_out > 0) {
       // Refine: threshold near the top of the part (objects) or of the plate (holes).
       const double margin = std::min(p_.refine_margin_m, 0.5 * std::abs(step));
-      cv::dilate(inside, grown_reach, k3, {-1, -1}, p_.refine_reach_px);
-      cv::Mat1b feature(roi.size(), uint8_t{0});
+      cv::dilate(inside, grown_reach, k3, {-1, -1}, p_.refine_reach_px, iso, morph_border);
+      cv::Mat1b feature = w.feature(roi);
+      feature.setTo(0);
       for (int y = 0; y < roi.height; ++y) {
         const float* h = height.ptr<float>(y);
         const uint8_t* va = valid.ptr<uint8_t>(y);
@@ -136,14 +157,17 @@ std::vector<Candidate> ContourFinder::Find(const cv::Mat1b& edges, const cv::Mat
           }
         }
       }
-      cv::morphologyEx(feature, feature, cv::MORPH_OPEN, k3);
+      cv::morphologyEx(feature, feature, cv::MORPH_OPEN, k3, {-1, -1}, 1, iso, morph_border);
       if (view == ViewKind::kObjects) {
         // Pixels without data (dropouts, shadows) at the rim were filled with the far side's
         // depth: let a closing decide them, so a dropout does not bite a notch in the outline.
-        cv::Mat1b closed, unknown = keep(roi) == 0;
+        cv::Mat1b closed = w.closed(roi), unknown = w.unknown(roi);
+        cv::compare(keep(roi), 0, unknown, cv::CMP_EQ);
         cv::morphologyEx(feature, closed, cv::MORPH_CLOSE,
-                         cv::getStructuringElement(cv::MORPH_ELLIPSE, {7, 7}));
-        feature |= closed & unknown;
+                         cv::getStructuringElement(cv::MORPH_ELLIPSE, {7, 7}), {-1, -1}, 1, iso,
+                         morph_border);
+        cv::bitwise_and(closed, unknown, closed);
+        cv::bitwise_or(feature, closed, feature);
       }
       std::vector<std::vector<cv::Point>> fc;
       cv::findContours(feature, fc, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE, roi.tl());

@@ -36,40 +36,51 @@ EdgeDetector::Result EdgeDetector::Apply(
   // next to a shadow) would otherwise be spread over the whole shadow, and the pit they make
   // draws its own edge ring that breaks the part's outline (close views, where shadows are
   // wider in pixels).
-  cv::Mat1w d = depth_mm.clone();
+  // Intermediate images live in per-thread buffers reused frame after frame (a fresh 640x480
+  // buffer per step is page-faulted afresh by glibc's mmap'd allocations).
+  thread_local struct {
+    cv::Mat despeckled, grown, no_data, filled_raw, d16, dx, dy, closed, keep_grown;
+  } w;
+  const cv::Mat* src = &depth_mm;
   if (p_.fill_px > 0) {
-    cv::Mat1w despeckled, grown;
-    cv::medianBlur(d, despeckled, 3);
-    cv::dilate(despeckled, grown,
+    depth_mm.copyTo(w.filled_raw);
+    cv::medianBlur(depth_mm, w.despeckled, 3);
+    cv::dilate(w.despeckled, w.grown,
                cv::getStructuringElement(cv::MORPH_RECT, {2 * p_.fill_px + 1, 2 * p_.fill_px + 1}));
-    grown.copyTo(d, d == 0);
+    cv::compare(depth_mm, 0, w.no_data, cv::CMP_EQ);
+    w.grown.copyTo(w.filled_raw, w.no_data);
+    src = &w.filled_raw;
   }
-  if (p_.median_px > 1) cv::medianBlur(d, d, p_.median_px);
+  cv::Mat1w d;
+  if (p_.median_px > 1) {
+    cv::medianBlur(*src, d, p_.median_px);
+  } else {
+    d = src->clone();
+  }
   r.depth_filled = d;
   // Sobel in mm (16S: depths up to 32.7 m), Canny on the given derivatives. A step of h mm
   // gives a 3x3 Sobel response of 4h, hence the factor.
-  cv::Mat d16;
-  d.convertTo(d16, CV_16S);
-  cv::Mat dx, dy;
-  cv::Sobel(d16, dx, CV_16S, 1, 0, 3);
-  cv::Sobel(d16, dy, CV_16S, 0, 1, 3);
-  cv::Canny(dx, dy, r.raw, 4.0 * p_.canny_low_mm, 4.0 * p_.canny_high_mm, true);
+  d.convertTo(w.d16, CV_16S);
+  cv::Sobel(w.d16, w.dx, CV_16S, 1, 0, 3);
+  cv::Sobel(w.d16, w.dy, CV_16S, 0, 1, 3);
+  cv::Canny(w.dx, w.dy, r.raw, 4.0 * p_.canny_low_mm, 4.0 * p_.canny_high_mm, true);
   if (p_.clean_kernel_px > 1 && p_.clean_iterations > 0) {
     const cv::Mat k = cv::getStructuringElement(cv::MORPH_RECT,
                                                 {p_.clean_kernel_px, p_.clean_kernel_px});
-    cv::dilate(r.raw, r.cleaned, k, {-1, -1}, p_.clean_iterations);
-    cv::erode(r.cleaned, r.cleaned, k, {-1, -1}, p_.clean_iterations);
+    cv::dilate(r.raw, w.closed, k, {-1, -1}, p_.clean_iterations);
+    cv::erode(w.closed, r.cleaned, k, {-1, -1}, p_.clean_iterations);
   } else {
     r.cleaned = r.raw.clone();
   }
   const cv::Mat1b keep = keep_of_filled ? keep_of_filled(r.depth_filled) : keep_raw;
-  cv::Mat1b keep_grown = keep;
+  const cv::Mat* keep_grown = &keep;
   if (p_.keep_margin_px > 0) {
-    cv::dilate(keep, keep_grown,
+    cv::dilate(keep, w.keep_grown,
                cv::getStructuringElement(cv::MORPH_RECT,
                                          {2 * p_.keep_margin_px + 1, 2 * p_.keep_margin_px + 1}));
+    keep_grown = &w.keep_grown;
   }
-  r.kept = r.cleaned & keep_grown;
+  cv::bitwise_and(r.cleaned, *keep_grown, r.kept);
   return r;
 }
 

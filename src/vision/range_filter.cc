@@ -41,9 +41,10 @@ const cv::Mat1f& RangePerDepth(const CameraIntrinsics& K) {
 }
 
 // Range in mm (0 where there is no data).
-cv::Mat1f RangeMm(const cv::Mat& depth_mm, const CameraIntrinsics& K) {
+// In a per-thread buffer, valid until the next call.
+const cv::Mat1f& RangeMm(const cv::Mat& depth_mm, const CameraIntrinsics& K) {
   KITTWIN_DEMAND(depth_mm.rows == K.height && depth_mm.cols == K.width);
-  cv::Mat1f range;
+  thread_local cv::Mat1f range;
   depth_mm.convertTo(range, CV_32F);
   cv::multiply(range, RangePerDepth(K), range);
   return range;
@@ -62,7 +63,7 @@ RangeFilter::Result RangeFilter::Apply(const cv::Mat& depth_mm, const CameraIntr
   KITTWIN_DEMAND(depth_mm.type() == CV_16UC1);
   Result r;
   const int W = depth_mm.cols, H = depth_mm.rows;
-  const cv::Mat1f range = RangeMm(depth_mm, K);
+  const cv::Mat1f& range = RangeMm(depth_mm, K);
   // Histogram of ranges beyond the near cut in 1 mm bins.
   constexpr int kBins = 20000;  // 20 m
   std::vector<int> hist(kBins, 0);
