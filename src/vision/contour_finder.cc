@@ -56,15 +56,13 @@ std::vector<Candidate> ContourFinder::Find(const cv::Mat1b& edges, const cv::Mat
   // Per-candidate images are views into frame-sized per-thread buffers (no allocation per
   // region); every filter treats its view as the whole image (BORDER_ISOLATED).
   thread_local struct {
-    cv::Mat1b inside, eroded, grown_gap, grown_out, grown_reach, band_in, band_out, valid, feature,
-        closed, unknown;
-    cv::Mat1f height;
+    cv::Mat1b inside, eroded, grown_gap, grown_out, grown_reach, band_in, band_out, feature, closed,
+        unknown;
   } w;
   for (cv::Mat1b* m : {&w.inside, &w.eroded, &w.grown_gap, &w.grown_out, &w.grown_reach,
-                       &w.band_in, &w.band_out, &w.valid, &w.feature, &w.closed, &w.unknown}) {
+                       &w.band_in, &w.band_out, &w.feature, &w.closed, &w.unknown}) {
     m->create(edges.size());
   }
-  w.height.create(edges.size());
   const int iso = cv::BORDER_CONSTANT | cv::BORDER_ISOLATED;
   const cv::Scalar morph_border = cv::morphologyDefaultBorderValue();
   std::vector<Candidate> out;
@@ -98,33 +96,29 @@ std::vector<Candidate> ContourFinder::Find(const cv::Mat1b& edges, const cv::Mat
     cv::bitwise_and(grown_out, band_out, band_out);
     std::vector<double> hin, hout;
     int total_in = 0, total_out = 0, kept_in = 0, kept_out = 0;
-    cv::Mat1f height = w.height(roi);
-    cv::Mat1b valid = w.valid(roi);
-    height.setTo(0);
-    valid.setTo(0);
+    // World height of a pixel with data (as float, the precision bands and thresholds use);
+    // computed only where a band or the refinement reads it.
+    auto height_at = [&](int u, int v, uint16_t z) {
+      return static_cast<float>(hm.Height(u, v, z * 0.001));
+    };
     for (int y = 0; y < roi.height; ++y) {
       const uint16_t* d = depth.ptr<uint16_t>(roi.y + y);
       const uint8_t* kp = keep.ptr<uint8_t>(roi.y + y);
       const uint8_t* bi = band_in.ptr<uint8_t>(y);
       const uint8_t* bo = band_out.ptr<uint8_t>(y);
-      float* h = height.ptr<float>(y);
-      uint8_t* va = valid.ptr<uint8_t>(y);
       for (int x = 0; x < roi.width; ++x) {
+        if (!bi[x] && !bo[x]) continue;
         const int u = roi.x + x, v = roi.y + y;
         const uint16_t z = d[u];
-        if (z != 0) {
-          h[x] = static_cast<float>(hm.Height(u, v, z * 0.001));
-          va[x] = 255;
-        }
         const bool k = kp[u] != 0;
         if (bi[x]) {
           ++total_in;
           if (k) ++kept_in;
-          if (k && z) hin.push_back(h[x]);
-        } else if (bo[x]) {
+          if (k && z) hin.push_back(height_at(u, v, z));
+        } else {
           ++total_out;
           if (k) ++kept_out;
-          if (k && z) hout.push_back(h[x]);
+          if (k && z) hout.push_back(height_at(u, v, z));
         }
       }
     }
@@ -144,16 +138,17 @@ std::vector<Candidate> ContourFinder::Find(const cv::Mat1b& edges, const cv::Mat
       cv::Mat1b feature = w.feature(roi);
       feature.setTo(0);
       for (int y = 0; y < roi.height; ++y) {
-        const float* h = height.ptr<float>(y);
-        const uint8_t* va = valid.ptr<uint8_t>(y);
+        const uint16_t* d = depth.ptr<uint16_t>(roi.y + y);
         const uint8_t* gr = grown_reach.ptr<uint8_t>(y);
         uint8_t* f = feature.ptr<uint8_t>(y);
         for (int x = 0; x < roi.width; ++x) {
           if (!gr[x]) continue;
+          const int u = roi.x + x, v = roi.y + y;
+          const uint16_t z = d[u];
           if (view == ViewKind::kObjects) {
-            f[x] = (va[x] && h[x] > cand.h_in - margin) ? 255 : 0;
-          } else {
-            f[x] = (!va[x] || h[x] < cand.h_out - margin) ? 255 : 0;  // no data in a pocket
+            f[x] = (z != 0 && height_at(u, v, z) > cand.h_in - margin) ? 255 : 0;
+          } else {  // no data in a pocket counts as sunk
+            f[x] = (z == 0 || height_at(u, v, z) < cand.h_out - margin) ? 255 : 0;
           }
         }
       }
