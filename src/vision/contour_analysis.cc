@@ -15,6 +15,8 @@ ContourAnalysis::Params ContourAnalysis::Params::Read(const ParamSet& s) {
   p.border_px = s.Int("border_px", p.border_px, 0, 100);
   p.min_samples = s.Int("min_samples", p.min_samples, 1, 100000);
   p.min_kept_fraction = s.Double("min_kept_fraction", p.min_kept_fraction, 0.0, 1.0);
+  p.max_occluded_fraction =
+      s.Double("max_occluded_fraction", p.max_occluded_fraction, 0.0, 1.0);
   p.min_step_m = s.Double("min_step_m", p.min_step_m, 0.001, 1.0);
   p.min_area_m2 = s.Double("min_area_m2", p.min_area_m2, 0.0, 10.0);
   p.max_area_m2 = s.Double("max_area_m2", p.max_area_m2, 0.0, 10.0);
@@ -125,6 +127,11 @@ ContourAnalysis::Result ContourAnalysis::Analyse(const std::vector<Candidate>& c
     if (sign * c.step() < p_.min_step_m) {
       ss << "step " << c.step() * 1000 << " mm";
       reject(c, "wrong_step", ss.str());
+      continue;
+    }
+    if (c.occluded > p_.max_occluded_fraction) {
+      ss << "outer band " << c.occluded * 100 << "% under an occluder";
+      reject(c, "occluded", ss.str());
       continue;
     }
     if (!c.refined || c.outline.size() < 3) {

@@ -6,6 +6,9 @@
 //   "no_data"     fewer than min_samples valid heights inside or around the region
 //   "filtered"    less than min_kept_fraction of the bands survived the range filter (gripper)
 //   "wrong_step"  not raised (objects view) / not sunk (holes view) by at least min_step_m
+//   "occluded"    more than max_occluded_fraction of the outer band is covered by something the
+//                 range filter dropped above the feature (the arm or gripper in view): its
+//                 outline would follow the occluder and its centroid be off
 //   "not_closed"  no refined outline could be traced
 //   "too_small"   metric area below min_area_m2;  "too_large"  above max_area_m2
 //   "thin"        minor extent below min_width_m (slivers between edges)
@@ -28,13 +31,15 @@ class ContourAnalysis {
     int border_px = 2;
     int min_samples = 8;
     double min_kept_fraction = 0.5;
+    double max_occluded_fraction = 0.03;
     double min_step_m = 0.006;
     double min_area_m2 = 3e-4;   // 17 x 17 mm
     double max_area_m2 = 0.02;   // 141 x 141 mm
     double min_width_m = 0.008;
     bool half_pixel_correction = true;  // add perimeter x half a pixel to the traced area
-    /// Declared keys: border_px, min_samples, min_kept_fraction, min_step_m (shared with the
-    /// contour finder), min_area_m2, max_area_m2, min_width_m, half_pixel_correction.
+    /// Declared keys: border_px, min_samples, min_kept_fraction, max_occluded_fraction,
+    /// min_step_m (shared with the contour finder), min_area_m2, max_area_m2, min_width_m,
+    /// half_pixel_correction.
     static Params Read(const ParamSet& p);
   };
 

@@ -25,6 +25,7 @@ ContourFinder::Params ContourFinder::Params::Read(const ParamSet& s) {
   p.refine_margin_m = s.Double("refine_margin_m", p.refine_margin_m, 0.0005, 0.1);
   p.min_step_m = s.Double("min_step_m", p.min_step_m, 0.001, 1.0);
   p.min_region_px = s.Int("min_region_px", p.min_region_px, 1, 1000000);
+  p.occluder_margin_m = s.Double("occluder_margin_m", p.occluder_margin_m, 0.0, 10.0);
   return p;
 }
 
@@ -95,6 +96,7 @@ std::vector<Candidate> ContourFinder::Find(const cv::Mat1b& edges, const cv::Mat
     cv::bitwise_not(grown_gap, band_out);
     cv::bitwise_and(grown_out, band_out, band_out);
     std::vector<double> hin, hout;
+    std::vector<float> hout_dropped;  // outer band: heights of pixels the range filter dropped
     int total_in = 0, total_out = 0, kept_in = 0, kept_out = 0;
     // World height of a pixel with data (as float, the precision bands and thresholds use);
     // computed only where a band or the refinement reads it.
@@ -119,6 +121,7 @@ std::vector<Candidate> ContourFinder::Find(const cv::Mat1b& edges, const cv::Mat
           ++total_out;
           if (k) ++kept_out;
           if (k && z) hout.push_back(height_at(u, v, z));
+          if (!k && z) hout_dropped.push_back(height_at(u, v, z));
         }
       }
     }
@@ -128,6 +131,12 @@ std::vector<Candidate> ContourFinder::Find(const cv::Mat1b& edges, const cv::Mat
     cand.kept_out = total_out ? static_cast<double>(kept_out) / total_out : 0;
     cand.h_in = Median(hin);
     cand.h_out = Median(hout);
+    if (total_out > 0 && !hout_dropped.empty()) {
+      const double above = std::max(cand.h_in, cand.h_out) + p_.occluder_margin_m;
+      const auto n = std::count_if(hout_dropped.begin(), hout_dropped.end(),
+                                   [&](float h) { return h > above; });
+      cand.occluded = static_cast<double>(n) / total_out;
+    }
     const double step = cand.step();
     const bool right_kind = view == ViewKind::kObjects ? step >= p_.min_step_m
                                                        : step <= -p_.min_step_m;

@@ -22,6 +22,8 @@ struct Candidate {
   double h_in = 0, h_out = 0;      // median world height just inside / just outside, m
   int n_in = 0, n_out = 0;         // valid kept samples in the two bands
   double kept_in = 0, kept_out = 0;  // fraction of band pixels that survived the range filter
+  double occluded = 0;  // fraction of the outer band covered by something filtered out above the
+                        // feature (the arm or gripper nearer than the near cut)
   bool refined = false;
   bool touches_border = false;  // the region reaches the image border (not measured)
   double step() const { return h_in - h_out; }
@@ -36,8 +38,10 @@ class ContourFinder {
     double refine_margin_m = 0.004;  // threshold this far below the top (objects) / plate (holes)
     double min_step_m = 0.006;   // |h_in - h_out| below this: not a part or pocket (not refined)
     int min_region_px = 20;      // regions with fewer pixels (area) are ignored as noise
+    double occluder_margin_m = 0.03;  // outer-band pixels this far above the feature that the
+                                      // range filter dropped count as occluded
     /// Declared keys: band_px, gap_px, refine_reach_px, refine_margin_m, min_step_m,
-    /// min_region_px.
+    /// min_region_px, occluder_margin_m.
     static Params Read(const ParamSet& p);
   };
 

@@ -59,6 +59,8 @@ TEST(ContourAnalysisTest, EachRuleHasItsName) {
   c.back().kept_out = 0.1;
   c.push_back(Good(400, 100));                // wrong_step (sunk)
   c.back().h_in = -0.02;
+  c.push_back(Good(400, 300));                // occluded (the arm over its rim)
+  c.back().occluded = 0.2;
   c.push_back(Good(450, 300));                // not_closed
   c.back().refined = false;
   c.back().outline.clear();
@@ -74,8 +76,8 @@ TEST(ContourAnalysisTest, EachRuleHasItsName) {
   std::vector<std::string> rules;
   for (const auto& e : r.rejected) rules.push_back(e.rule);
   EXPECT_EQ(rules, (std::vector<std::string>{"border", "no_data", "filtered", "wrong_step",
-                                             "not_closed", "too_small", "too_large", "thin",
-                                             "duplicate"}));
+                                             "occluded", "not_closed", "too_small", "too_large",
+                                             "thin", "duplicate"}));
 }
 
 TEST(ContourAnalysisTest, HolesWantASunkRegion) {

@@ -8,6 +8,7 @@
 
 #include "synthetic_scene.h"
 #include "vision/edge_detector.h"
+#include "vision/pipeline.h"
 #include "vision/range_filter.h"
 
 namespace kittwin::vision {
@@ -75,6 +76,28 @@ TEST(ContourFinderTest, PocketIsAHole) {
     EXPECT_NEAR(e.h_out, 0.03, 0.001);
   }
   EXPECT_EQ(refined, 1);
+}
+
+// Something nearer than the near cut (the arm) over half of a block: the region's outer band
+// lies partly on it, so the candidate is marked occluded and the pipeline rejects it instead of
+// reporting the visible half's centroid.
+TEST(ContourFinderTest, ArmOverThePartIsOccluded) {
+  auto s = Table();
+  s.prisms.push_back({{{-0.03, -0.02}, {0.03, -0.02}, {0.03, 0.02}, {-0.03, 0.02}}, {}, 0.0, 0.03});
+  const Pose X = LookDown(0, 0, 0.8);
+  const auto free = Prepare(s, X);
+  const auto c0 = ContourFinder().Find(free.ed.kept, free.ed.depth_filled, free.rf.keep,
+                                       free.f.frame.K, X, ViewKind::kObjects);
+  ASSERT_EQ(c0.size(), 1u);
+  EXPECT_EQ(c0[0].occluded, 0.0);
+  s.prisms.push_back({{{0.005, -0.2}, {0.2, -0.2}, {0.2, 0.2}, {0.005, 0.2}}, {}, 0.30, 0.35});
+  Rng rng(1);
+  const PosedFrame f = testing::Render(s, X, testing::NoiseOptions{}, rng);
+  const auto r = Pipeline().Detect(f, ViewKind::kObjects);
+  EXPECT_TRUE(r.detections.empty());
+  bool occluded = false;
+  for (const auto& j : r.rejected) occluded = occluded || j.rule == "occluded";
+  EXPECT_TRUE(occluded);
 }
 
 TEST(ContourFinderTest, OpenEdgesAreListed) {
