@@ -88,6 +88,8 @@ strategy:
 
 planning:
   planner: RRTConnect
+  link_padding_m: 0.004     # every arm and gripper shape grown by 4 mm
+  obstacle_margin_m: 0.003  # perceived outlines grown by 3 mm (their error is ~1-2 mm)
 
 physics:
   step_s: 0.004166666666666667   # 240 Hz

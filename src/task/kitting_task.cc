@@ -134,6 +134,7 @@ bool KittingTask::Close() {
   KITTWIN_LOG(kDebug, "closed from " << opening_ << ": gSTA " << int(st.gSTA) << " gDT " << int(st.gDT[0])
                                     << int(st.gDT[1]) << int(st.gDT[2]) << " gPO " << int(st.gPO[0]) << " "
                                     << int(st.gPO[1]) << " " << int(st.gPO[2]));
+  contact_position_ = std::min({st.gPO[0], st.gPO[1], st.gPO[2]});
   return contact >= 2;
 }
 
@@ -173,7 +174,23 @@ void KittingTask::ChooseOpening(int obj, const Blob& target, double support_z,
 }
 
 void KittingTask::Open() {
-  const int open = opening_;
+  // Letting go: at least release_margin counts wider than where the fingers stopped on the
+  // part, so that lifting does not drag it along; never narrower than the chosen opening.
+  // Where the planner's model says the wider fingers would meet a neighbour, open less.
+  int open = opening_;
+  if (contact_position_ >= 0) {
+    const Pose X_WF = cell_.X_WR * hw_.arm->GetState().X_BF;
+    const int widest = std::min(open, std::max(p_.open_position, contact_position_ - p_.release_margin));
+    open = widest;  // nothing free: the widest, and the next move's start check says why
+    for (int o = widest; o <= contact_position_ - p_.release_margin / 3; o += 10) {
+      motion_.SetFingerPosition(o);
+      if (motion_.IsFree(X_WF)) {
+        open = o;
+        break;
+      }
+    }
+    contact_position_ = -1;
+  }
   motion_.SetFingerPosition(open);
   hw_.gripper->Command(static_cast<uint8_t>(open), static_cast<uint8_t>(p_.grip_speed),
                        static_cast<uint8_t>(p_.grip_force));

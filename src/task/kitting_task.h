@@ -127,6 +127,7 @@ class KittingTask {
   std::vector<bool> placed_;
   double reach_open_ = 0.0, reach_close_ = 0.0;  // fingers beyond the tool point (Motion)
   int opening_ = 0;                               // finger position the hand opens to
+  int contact_position_ = -1;                     // where the last close stopped (counts)
   Rng planner_rng_{0};
 };
 

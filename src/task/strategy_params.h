@@ -25,6 +25,7 @@ struct StrategyParams {
   int max_place_corrections = 0;
   bool preshape_fingers = false;     // open the hand only as wide as the perceived scene allows:
   int approach_position = 150;       //   the widest of open_position, +preshape_step, ... up to
+  int release_margin = 60;           // a release opens this many counts beyond the contact
   int preshape_step = 15;            //   approach_position whose grasp pose is collision-free with
                                      //   the target part itself an obstacle (else open_position)
   double place_tolerance_m = 0.0012;       // closed loop: centroid offset that triggers a correction
