@@ -1,0 +1,79 @@
+// The CI regression gate: runs `kittwin bench` for each case of tests/regression/thresholds.yaml
+// (short, fixed seed, both strategies, a scene with other parts) and fails with the numbers when
+// a rate drops below its floor. The benchmark is the product's own command, run as a user would.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Case {
+  std::string name, scene, strategy;
+  int iterations = 0;
+  uint64_t seed = 0;
+  double min_matching = 0, min_overall = 0;
+  int max_planner_failures = 0;
+};
+
+std::vector<Case> Cases() {
+  const YAML::Node root = YAML::LoadFile("tests/regression/thresholds.yaml");
+  std::vector<Case> out;
+  for (const YAML::Node& n : root["cases"]) {
+    Case c;
+    c.name = n["name"].as<std::string>();
+    c.scene = n["scene"].as<std::string>();
+    c.strategy = n["strategy"].as<std::string>();
+    c.iterations = n["iterations"].as<int>();
+    c.seed = n["seed"].as<uint64_t>();
+    c.min_matching = n["min_matching"].as<double>();
+    c.min_overall = n["min_overall"].as<double>();
+    c.max_planner_failures = n["max_planner_failures"].as<int>();
+    out.push_back(c);
+  }
+  return out;
+}
+
+class RegressionTest : public testing::TestWithParam<Case> {};
+
+TEST_P(RegressionTest, RatesStayAboveTheirFloors) {
+  const Case& c = GetParam();
+  const fs::path out = fs::path(KITTWIN_BINARY_DIR) / "regression" / c.name;
+  fs::remove_all(out);
+  std::ostringstream cmd;
+  cmd << "'" << KITTWIN_BINARY_DIR << "/kittwin' bench --scene '" << c.scene << "' --strategy "
+      << c.strategy << " --iterations " << c.iterations << " --seed " << c.seed
+      << " --jobs 2 --out '" << out.string() << "' > '" << out.string() << ".log' 2>&1";
+  fs::create_directories(out.parent_path());
+  ASSERT_EQ(std::system(cmd.str().c_str()), 0) << cmd.str() << " (see " << out << ".log)";
+  std::ifstream in(out / "summary.json");
+  ASSERT_TRUE(in) << "no summary.json in " << out;
+  const nlohmann::json s = nlohmann::json::parse(in);
+  const double matching = s["matching"]["rate"].get<double>();
+  const double overall = s["overall"]["rate"].get<double>();
+  const int planner = s["planner_failures"].get<int>();
+  const int broken = s["failures"]["broken"].get<int>();
+  std::printf("%s: matching %d/%d, overall %d/%d (%.3f), grasp+place %d/%d, planner failures %d, "
+              "failures %s\n",
+              c.name.c_str(), s["matching"]["correct"].get<int>(), s["matching"]["total"].get<int>(),
+              s["overall"]["success"].get<int>(), s["overall"]["attempts"].get<int>(), overall,
+              s["grasp_place"]["success"].get<int>(), s["grasp_place"]["attempts"].get<int>(),
+              planner, s["failures"].dump().c_str());
+  EXPECT_EQ(s["iterations"].get<int>(), c.iterations);
+  EXPECT_EQ(broken, 0) << "iterations that threw (see attempts.jsonl)";
+  EXPECT_GE(matching, c.min_matching) << c.name << ": matching rate dropped below its floor";
+  EXPECT_GE(overall, c.min_overall) << c.name << ": overall success dropped below its floor";
+  EXPECT_LE(planner, c.max_planner_failures) << c.name << ": more planner failures than allowed";
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, RegressionTest, testing::ValuesIn(Cases()),
+                         [](const testing::TestParamInfo<Case>& i) { return i.param.name; });
+
+}  // namespace
