@@ -191,6 +191,20 @@ class Scorer : public task::TaskObserver {
     const int part = PartOf(a);
     if (part < 0) return;
     const Eigen::Vector2d xy = world_.TruePartPose(part).translation().head<2>();
+    if (e == task::TaskEvent::kFirstReleaseDone || e == task::TaskEvent::kFinalGraspClosed) {
+      // The rotation the place needs, from the truth: pocket (ideal part pose) yaw - part yaw.
+      const int pocket = scene::PocketOfPart(scene_, part);
+      if (pocket >= 0) {
+        const Pose X_WPi = world_.TruePocketPose(pocket) * scene_.box.pockets[pocket].X_HP;
+        const Eigen::Matrix3d R = world_.TruePartPose(part).linear();
+        const double need = std::remainder(std::atan2(X_WPi(1, 0), X_WPi(0, 0)) -
+                                               std::atan2(R(1, 0), R(0, 0)), 2 * M_PI);
+        KITTWIN_LOG(kDebug, "truth: " << scene_.parts[part].name << " needs a turn of "
+                                      << need * 180 / M_PI << " deg "
+                                      << (e == task::TaskEvent::kFinalGraspClosed ? "in the hand"
+                                                                                  : "on the table"));
+      }
+    }
     if (e == task::TaskEvent::kFinalGraspClosed || e == task::TaskEvent::kReleased) {
       KITTWIN_LOG(kDebug, "truth: " << scene_.parts[part].name << " at "
                                    << world_.TruePartPose(part).translation().transpose()

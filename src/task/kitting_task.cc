@@ -351,6 +351,7 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
   }
   const double rotation = perception_.HoleRotation(last, hole, p_.robust_icp);
   a.place_rotation_rad = rotation;
+  KITTWIN_LOG(kDebug, "ICP: object " << obj << " turns " << rotation * 180 / M_PI << " deg");
   const double yaw_p = yaw_g + rotation;
   const Eigen::Vector2d carried = CarriedOffset(shift, yaw_g, yaw_p);
   Eigen::Vector2d target = hole.centroid_W - carried;
@@ -387,9 +388,14 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
         return;
       }
       std::optional<Blob> seen = Nearest(perception_.Objects(Look("check_place")), hole.centroid_W);
-      if (!seen) break;  // nothing stands out of the pocket
+      if (!seen) {
+        KITTWIN_LOG(kDebug, "check place of object " << obj << ": nothing seen at the hole");
+        break;  // nothing stands out of the pocket
+      }
       const Eigen::Vector2d err = hole.centroid_W - seen->centroid_W;
       const double rot = perception_.HoleRotation(*seen, hole, p_.robust_icp);
+      KITTWIN_LOG(kDebug, "check place of object " << obj << ": off by " << err.norm() * 1000
+                                                  << " mm, turned " << rot * 180 / M_PI << " deg");
       if (err.norm() <= p_.place_tolerance_m && std::abs(rot) <= p_.place_angle_tolerance_rad) break;
       // Pick it up where it is (centred on what the camera sees) and put it down again.
       ++a.corrections;
