@@ -11,13 +11,15 @@ double Yaw(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
 }  // namespace
 
 PocketScore ScoreInPocket(const scene::PartSpec& part, const Pose& X_WP,
-                          const scene::Pocket& pocket, const Pose& X_WH) {
+                          const scene::Pocket& pocket, const Pose& X_WH, double tolerance_m) {
   PocketScore s;
   const Pose X_HP = X_WH.inverse() * X_WP;  // actual
   bool inside = true;
   for (const Eigen::Vector2d& c : part.footprint.outer) {
     const Eigen::Vector3d p_H = X_HP * Eigen::Vector3d(c.x(), c.y(), 0.0);
-    if (!geometry::Contains(pocket.outline, p_H.head<2>()) || p_H.z() > 0.0) inside = false;
+    const bool in_outline = geometry::Contains(pocket.outline, p_H.head<2>()) ||
+                            geometry::DistanceToBoundary(pocket.outline, p_H.head<2>()) <= tolerance_m;
+    if (!in_outline || p_H.z() > 0.0) inside = false;
   }
   s.fully_inside = inside;
   s.height_in_pocket_m = X_HP.translation().z();

@@ -18,9 +18,12 @@ struct PocketScore {
   double height_in_pocket_m = 0;  // part bottom relative to the box top (< 0: in the pocket)
 };
 
-/// `X_WP` the part's true pose, `X_WH` its pocket's, `pocket` the pocket spec.
+/// `X_WP` the part's true pose, `X_WH` its pocket's, `pocket` the pocket spec. A corner counts as
+/// inside when it is within `tolerance_m` of the outline too: the physics world lets bodies
+/// overlap by up to its collision margin (physics.margin_m, 0.5 mm), so a part seated against a
+/// pocket wall can read that much beyond the exact outline.
 PocketScore ScoreInPocket(const scene::PartSpec& part, const Pose& X_WP,
-                          const scene::Pocket& pocket, const Pose& X_WH);
+                          const scene::Pocket& pocket, const Pose& X_WH, double tolerance_m = 0.0);
 
 /// What the task said (its AttemptStatus name: placed, no_hole, not_seen, planner, grasp_lost,
 /// arm_stopped) + whether the hole was the right one + truth -> cause. A part that ends fully in

@@ -235,7 +235,8 @@ class Scorer : public task::TaskObserver {
     PocketScore score;
     if (pocket >= 0) {
       score = ScoreInPocket(scene_.parts[r.part], world_.TruePartPose(r.part),
-                            scene_.box.pockets[pocket], world_.TruePocketPose(pocket));
+                            scene_.box.pockets[pocket], world_.TruePocketPose(pocket),
+                            world_.options().margin_m);
     }
     r.position_error_m = score.position_error_m;
     r.angle_error_rad = score.angle_error_rad;

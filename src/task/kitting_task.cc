@@ -394,8 +394,15 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
       }
       const Eigen::Vector2d err = hole.centroid_W - seen->centroid_W;
       const double rot = perception_.HoleRotation(*seen, hole, p_.robust_icp);
+      // Seated: its top is sunk into the pocket (at least half the pocket's depth below where it
+      // would stand on the plate). The depth says so more surely than the outline of a part
+      // inside its own pocket's rim (its centroid reads ~2 mm off even when it is in).
+      const double sunk = hole.top_z_W + height - seen->top_z_W;
+      const bool seated = p_.seated_check && sunk > 0.5 * std::abs(hole.step_m);
       KITTWIN_LOG(kDebug, "check place of object " << obj << ": off by " << err.norm() * 1000
-                                                  << " mm, turned " << rot * 180 / M_PI << " deg");
+                                                  << " mm, turned " << rot * 180 / M_PI
+                                                  << " deg, sunk " << sunk * 1000 << " mm");
+      if (seated) break;
       if (err.norm() <= p_.place_tolerance_m && std::abs(rot) <= p_.place_angle_tolerance_rad) break;
       // Pick it up where it is (centred on what the camera sees) and put it down again.
       ++a.corrections;

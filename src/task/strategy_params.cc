@@ -71,6 +71,7 @@ StrategyParams StrategyParams::Build(const std::string& strategy, const ParamSet
   s.approach_position = p.Int("approach_position", s.approach_position, 0, 254);
   s.preshape_step = p.Int("preshape_step", s.preshape_step, 1, 255);
   s.release_margin = p.Int("release_margin", s.release_margin, 0, 255);
+  s.seated_check = p.Bool("seated_check", s.seated_check);
   s.place_tolerance_m = p.Double("place_tolerance_m", s.place_tolerance_m, 0.0, 0.05);
   s.place_angle_tolerance_rad =
       p.Double("place_angle_tolerance_rad", s.place_angle_tolerance_rad, 0.0, 1.0);

@@ -28,6 +28,7 @@ struct StrategyParams {
   int release_margin = 60;           // a release opens this many counts beyond the contact
   int preshape_step = 15;            //   approach_position whose grasp pose is collision-free with
                                      //   the target part itself an obstacle (else open_position)
+  bool seated_check = true;                  // closed loop: a part whose top is sunk is in
   double place_tolerance_m = 0.0012;       // closed loop: centroid offset that triggers a correction
   double place_angle_tolerance_rad = 0.03;  // closed loop: rotation that triggers a correction
   // --- geometry of the moves ---

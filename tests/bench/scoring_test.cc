@@ -1,0 +1,86 @@
+#include "bench/scoring.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace kittwin::bench {
+namespace {
+
+geometry::Polygon Square(double half) {
+  geometry::Polygon p;
+  p.outer = {{-half, -half}, {half, -half}, {half, half}, {-half, half}};
+  return p;
+}
+
+// A 40 mm square part and its pocket with the default 4.5 mm total gap, 15 mm deep, at the origin.
+struct Fixture {
+  scene::PartSpec part;
+  scene::Pocket pocket;
+  Fixture() {
+    part.name = "square";
+    part.footprint = Square(0.020);
+    part.height_m = 0.03;
+    pocket.part = 0;
+    pocket.outline = Square(0.02225);
+    pocket.depth_m = 0.015;
+    pocket.X_HP.translation() = Eigen::Vector3d(0, 0, -0.015);
+  }
+  // The part seated on the floor, shifted by dx and turned by yaw.
+  Pose Seated(double dx, double yaw = 0.0) const {
+    return PoseFromXyzRpy(dx, 0.0, -0.015, 0.0, 0.0, yaw);
+  }
+};
+
+TEST(ScoringTest, ASeatedPartIsInsideWithinItsGap) {
+  Fixture f;
+  const Pose X_WH = Pose::Identity();
+  EXPECT_TRUE(ScoreInPocket(f.part, f.Seated(0.0), f.pocket, X_WH).fully_inside);
+  const PocketScore s = ScoreInPocket(f.part, f.Seated(0.002), f.pocket, X_WH);
+  EXPECT_TRUE(s.fully_inside);
+  EXPECT_NEAR(s.position_error_m, 0.002, 1e-12);
+  EXPECT_LT(s.height_in_pocket_m, 0.0);
+}
+
+TEST(ScoringTest, ACornerBeyondTheOutlineIsOutUnlessWithinTheTolerance) {
+  Fixture f;
+  const Pose X_WH = Pose::Identity();
+  const Pose shifted = f.Seated(0.0026);  // 0.35 mm beyond the 2.25 mm gap
+  EXPECT_FALSE(ScoreInPocket(f.part, shifted, f.pocket, X_WH).fully_inside);
+  EXPECT_TRUE(ScoreInPocket(f.part, shifted, f.pocket, X_WH, 0.0005).fully_inside);
+  EXPECT_FALSE(ScoreInPocket(f.part, f.Seated(0.0035), f.pocket, X_WH, 0.0005).fully_inside);
+}
+
+TEST(ScoringTest, APartOnThePlateIsNotInside) {
+  Fixture f;
+  const Pose on_top = PoseFromXyzRpy(0.0, 0.0, 0.0001, 0.0, 0.0, 0.0);  // over the pocket, not in
+  EXPECT_FALSE(ScoreInPocket(f.part, on_top, f.pocket, Pose::Identity(), 0.0005).fully_inside);
+}
+
+TEST(ScoringTest, TheAngleDecidesWhetherItCouldFitAtAll) {
+  Fixture f;
+  const PocketScore turned = ScoreInPocket(f.part, f.Seated(0.0, 0.3), f.pocket, Pose::Identity());
+  EXPECT_FALSE(turned.fits_at_this_yaw);
+  EXPECT_NEAR(turned.angle_error_rad, 0.3, 1e-12);
+  EXPECT_TRUE(ScoreInPocket(f.part, f.Seated(0.0, 0.02), f.pocket, Pose::Identity()).fits_at_this_yaw);
+}
+
+TEST(ScoringTest, CausesInThePapersOrder) {
+  PocketScore in;
+  in.fully_inside = true;
+  EXPECT_EQ(ClassifyAttempt(true, "grasp_lost", in), FailureCause::kNone);  // it is in: success
+  PocketScore out;
+  out.position_error_m = 0.005;
+  out.fits_at_this_yaw = true;
+  EXPECT_EQ(ClassifyAttempt(true, "planner", out), FailureCause::kPlanner);
+  EXPECT_EQ(ClassifyAttempt(false, "placed", out), FailureCause::kMismatch);
+  EXPECT_EQ(ClassifyAttempt(true, "placed", out), FailureCause::kPosition);
+  out.fits_at_this_yaw = false;
+  EXPECT_EQ(ClassifyAttempt(true, "placed", out), FailureCause::kAngle);
+  out.position_error_m = 0.05;
+  EXPECT_EQ(ClassifyAttempt(true, "placed", out), FailureCause::kGraspLost);
+  EXPECT_EQ(ClassifyAttempt(true, "not_seen", out), FailureCause::kOther);
+}
+
+}  // namespace
+}  // namespace kittwin::bench
