@@ -106,6 +106,53 @@ std::vector<geometry::ConvexPrism> BoxPrisms(const scene::BoxSpec& box) {
   return out;
 }
 
+// Islands joined by contact only. Bullet's island manager unites every pair whose AABBs overlap,
+// so a resting part under the moving arm's (large, rotated) link AABBs, or near a part that is
+// woken, joins the robot's island: it can never sleep, and its table contacts are solved with
+// the robot's 50 iterations every step. Here bodies are united only through a manifold that has
+// contact points (speculative ones included), so a part sleeps until something actually reaches
+// it; a new contact with an active body unites the islands in the same step, before the solver
+// runs, and wakes it. Bodies in separate islands share no solver row, so solving them apart
+// changes nothing for the awake ones.
+class ContactIslandManager : public btSimulationIslandManager {
+ public:
+  void updateActivationState(btCollisionWorld* world, btDispatcher* dispatcher) override {
+    int index = 0;
+    btCollisionObjectArray& objects = world->getCollisionObjectArray();
+    for (int i = 0; i < objects.size(); ++i) {
+      btCollisionObject* o = objects[i];
+      if (!o->isStaticOrKinematicObject()) o->setIslandTag(index++);
+      o->setCompanionId(-1);
+      o->setHitFraction(1.0);
+    }
+    initUnionFind(index);
+    for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
+      const btPersistentManifold* pm = dispatcher->getManifoldByIndexInternal(m);
+      if (pm->getNumContacts() == 0) continue;
+      const btCollisionObject* a = pm->getBody0();
+      const btCollisionObject* b = pm->getBody1();
+      if (a && b && a->mergesSimulationIslands() && b->mergesSimulationIslands())
+        getUnionFind().unite(a->getIslandTag(), b->getIslandTag());
+    }
+  }
+};
+
+class CellDynamicsWorld : public btMultiBodyDynamicsWorld {
+ public:
+  CellDynamicsWorld(btDispatcher* d, btBroadphaseInterface* b, btMultiBodyConstraintSolver* s,
+                    btCollisionConfiguration* c, bool contact_islands)
+      : btMultiBodyDynamicsWorld(d, b, s, c) {
+    if (!contact_islands) return;
+    if (m_ownsIslandManager) {  // as btDiscreteDynamicsWorld allocated and will free it
+      m_islandManager->~btSimulationIslandManager();
+      btAlignedFree(m_islandManager);
+    }
+    void* mem = btAlignedAlloc(sizeof(ContactIslandManager), 16);
+    m_islandManager = new (mem) ContactIslandManager();
+    m_ownsIslandManager = true;
+  }
+};
+
 constexpr int kTagTable = -2;
 constexpr int kTagBox = -3;
 
@@ -127,6 +174,7 @@ WorldOptions WorldOptions::FromParams(const ParamSet& p) {
   o.robot_friction = p.Double("robot_friction", o.robot_friction, 0.0, 5.0);
   o.friction_anchors = p.Bool("friction_anchors", o.friction_anchors);
   o.allow_sleep = p.Bool("allow_sleep", o.allow_sleep);
+  o.contact_islands = p.Bool("contact_islands", o.contact_islands);
   o.joint_limits = p.Bool("joint_limits", o.joint_limits);
   o.box_hull_fillers = p.Bool("box_hull_fillers", o.box_hull_fillers);
   o.residual_threshold = p.Double("residual_threshold", o.residual_threshold, 0.0, 1.0);
@@ -476,8 +524,8 @@ World::World(const scene::Scene& scene, const scene::Layout& layout, const robot
   if (layout.X_WP.size() != scene.parts.size())
     throw InputError("physics: the layout has " + std::to_string(layout.X_WP.size()) +
                      " part poses for " + std::to_string(scene.parts.size()) + " parts");
-  I.world = std::make_unique<btMultiBodyDynamicsWorld>(&I.dispatcher, &I.broadphase, &I.solver,
-                                                       &I.config);
+  I.world = std::make_unique<CellDynamicsWorld>(&I.dispatcher, &I.broadphase, &I.solver,
+                                                &I.config, options.contact_islands);
   btMultiBodyDynamicsWorld& w = *I.world;
   w.setGravity(btVector3(0, 0, -9.81));
   btContactSolverInfo& si = w.getSolverInfo();

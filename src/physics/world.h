@@ -41,6 +41,9 @@ struct WorldOptions {
   double robot_friction = 0.5;   // physics.robot_friction (arm links)
   bool friction_anchors = true;  // physics.friction_anchors
   bool allow_sleep = true;       // physics.allow_sleep: resting parts deactivate
+  /// physics.contact_islands: simulation islands joined by contact points only (Bullet joins
+  /// every AABB overlap, which kept resting parts near the arm awake); false = Bullet's islands.
+  bool contact_islands = true;
   /// physics.box_hull_fillers: under each shallower pocket one convex filler prism instead of
   /// the scene's partition of it (parts sank 1.5 mm into those slivers).
   bool box_hull_fillers = true;
