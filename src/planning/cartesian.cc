@@ -62,16 +62,12 @@ CartesianResult PlanCartesian(CollisionScene* scene, const robot::Ur10Kinematics
       r.message = ss.str();
       return r;
     }
-    if (params.check_collisions && !scene->IsSegmentValid(prev, *q)) {
+    robot::JointVector bad;
+    if (params.check_collisions &&
+        !scene->IsSegmentValid(prev, *q, CollisionScene::kDenseStepRad, &bad)) {
       r.status = PlanStatus::kNoPath;
       r.message = "collision at " + where.str();
-      // The first colliding state of the segment, at the dense check's resolution.
-      const double span = (*q - prev).cwiseAbs().maxCoeff();
-      const int m = std::max(1, static_cast<int>(std::ceil(span / CollisionScene::kDenseStepRad)));
-      for (int k = 0; k <= m && !r.colliding; ++k) {
-        const robot::JointVector qk = prev + (*q - prev) * (static_cast<double>(k) / m);
-        if (!scene->IsValid(qk)) r.colliding = qk;
-      }
+      r.colliding = bad;
       return r;
     }
     r.path.push_back(*q);

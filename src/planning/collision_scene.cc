@@ -406,12 +406,15 @@ std::vector<std::pair<std::string, std::string>> CollisionScene::Collisions(
 }
 
 bool CollisionScene::IsSegmentValid(const robot::JointVector& a, const robot::JointVector& b,
-                                    double step_rad) {
+                                    double step_rad, robot::JointVector* first_invalid) {
   const double span = (b - a).cwiseAbs().maxCoeff();
   const int n = std::max(1, static_cast<int>(std::ceil(span / step_rad)));
   for (int i = 0; i <= n; ++i) {
     const robot::JointVector q = a + (b - a) * (static_cast<double>(i) / n);
-    if (!IsValid(q)) return false;
+    if (!IsValid(q)) {
+      if (first_invalid) *first_invalid = q;
+      return false;
+    }
   }
   return true;
 }

@@ -77,9 +77,9 @@ class CollisionScene {
   /// The colliding pairs at q (names), for diagnostics; empty when collision-free.
   std::vector<std::pair<std::string, std::string>> Collisions(const robot::JointVector& q);
   /// Dense check of the straight joint-space segment: states every `step_rad` (max over joints)
-  /// including both ends.
+  /// including both ends. On failure *first_invalid (if given) is the first invalid state.
   bool IsSegmentValid(const robot::JointVector& a, const robot::JointVector& b,
-                      double step_rad = kDenseStepRad);
+                      double step_rad = kDenseStepRad, robot::JointVector* first_invalid = nullptr);
   /// Dense check of a whole path; on failure *first_bad (if given) is the failing segment index.
   bool IsPathValid(const std::vector<robot::JointVector>& path, double step_rad = kDenseStepRad,
                    int* first_bad = nullptr);

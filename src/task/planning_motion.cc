@@ -134,7 +134,9 @@ bool PlanningMotion::IsFree(const Pose& X_WF) {
 }
 
 double PlanningMotion::FingerReach(int from, int to) {
-  return robot::FingerEnvelopeOf(gripper_, from, to, robot::GripperMode::kBasic).reach_m;
+  const auto key = std::make_pair(from, to);
+  if (auto it = reach_.find(key); it != reach_.end()) return it->second;
+  return reach_[key] = robot::FingerEnvelopeOf(gripper_, from, to, robot::GripperMode::kBasic).reach_m;
 }
 
 void PlanningMotion::SetHeld(const std::optional<PerceivedObstacle>& held, const Pose& X_WF) {

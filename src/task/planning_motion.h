@@ -5,6 +5,7 @@
 // simulator's meshes or poses.
 #pragma once
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -47,6 +48,7 @@ class PlanningMotion : public Motion {
   planning::TimingParams timing_;
   double obstacle_margin_m_ = 0.005;
   std::vector<std::string> obstacle_names_;
+  std::map<std::pair<int, int>, double> reach_;  // FingerReach by (from, to): the URDF is fixed
   bool has_held_ = false;
 };
 

@@ -10,7 +10,7 @@
 
 #include "../physics/physics_test_util.h"
 #include "geometry/polygon_ops.h"
-#include "robot/forward_kinematics.h"
+#include "robot/gripper_geometry.h"
 #include "sim_test_util.h"
 
 namespace kittwin::hw::sim {
@@ -121,32 +121,8 @@ struct GraspResult {
 };
 
 // How far (m) the gripper's phalanges reach beyond the tool point along the tool axis over the
-// whole no-contact closing motion (p = 0..255): the lowest corner of any phalanx box.
-double FingerReach() {
-  const robot::RobotModel& m = GripperModel();
-  const robot::KinematicTree tree(m);
-  const int tool = tree.LinkIndex("tool_point");
-  double reach = 0.0;
-  for (int p = 0; p <= 255; p += 5) {
-    Eigen::VectorXd q = Eigen::VectorXd::Zero(tree.num_positions());
-    for (const auto& [name, v] : robot::GripperJointsAt(p, robot::GripperMode::kBasic).Named())
-      if (int k = tree.PositionIndex(name); k >= 0) q[k] = v;
-    const std::vector<Pose> X = tree.LinkPoses(q);
-    const Pose X_TR = X[tool].inverse();
-    for (size_t l = 0; l < m.links.size(); ++l) {
-      if (m.links[l].name.rfind("finger_", 0) != 0) continue;
-      for (const auto& g : m.links[l].collisions) {
-        if (g.type != robot::Geometry::Type::kBox) continue;
-        for (int c = 0; c < 8; ++c) {
-          const Eigen::Vector3d corner(c & 1 ? 0.5 : -0.5, c & 2 ? 0.5 : -0.5, c & 4 ? 0.5 : -0.5);
-          reach = std::max(
-              reach, (X_TR * X[l] * g.X_LG * Eigen::Vector3d(corner.cwiseProduct(g.box_size))).z());
-        }
-      }
-    }
-  }
-  return reach;
-}
+// whole no-contact closing motion (p = 0..255): the task's own figure (robot/gripper_geometry.h).
+double FingerReach() { return robot::FingerEnvelopeOf(GripperModel(), 0, 255).reach_m; }
 
 const double kCarryAccel = getenv("KITTWIN_CARRY_A") ? atof(getenv("KITTWIN_CARRY_A")) : 4.0;
 
