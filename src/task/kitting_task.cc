@@ -11,29 +11,40 @@ namespace kittwin::task {
 
 const char* ToString(PlanOutcome o) {
   switch (o) {
-    case PlanOutcome::kSolved: return "solved";
-    case PlanOutcome::kNoPath: return "no_path";
-    case PlanOutcome::kInvalidStart: return "invalid_start";
-    case PlanOutcome::kInvalidGoal: return "invalid_goal";
-    case PlanOutcome::kIkFailed: return "ik_failed";
+    case PlanOutcome::kSolved:
+      return "solved";
+    case PlanOutcome::kNoPath:
+      return "no_path";
+    case PlanOutcome::kInvalidStart:
+      return "invalid_start";
+    case PlanOutcome::kInvalidGoal:
+      return "invalid_goal";
+    case PlanOutcome::kIkFailed:
+      return "ik_failed";
   }
   return "no_path";
 }
 
 const char* ToString(AttemptStatus s) {
   switch (s) {
-    case AttemptStatus::kPlaced: return "placed";
-    case AttemptStatus::kNoHole: return "no_hole";
-    case AttemptStatus::kNotSeen: return "not_seen";
-    case AttemptStatus::kPlanner: return "planner";
-    case AttemptStatus::kGraspLost: return "grasp_lost";
-    case AttemptStatus::kArmStopped: return "arm_stopped";
+    case AttemptStatus::kPlaced:
+      return "placed";
+    case AttemptStatus::kNoHole:
+      return "no_hole";
+    case AttemptStatus::kNotSeen:
+      return "not_seen";
+    case AttemptStatus::kPlanner:
+      return "planner";
+    case AttemptStatus::kGraspLost:
+      return "grasp_lost";
+    case AttemptStatus::kArmStopped:
+      return "arm_stopped";
   }
   return "placed";
 }
 
-KittingTask::KittingTask(const CellDescription& cell, const StrategyParams& params,
-                         TaskHardware hw, Perception& perception, Motion& motion)
+KittingTask::KittingTask(const CellDescription& cell, const StrategyParams& params, TaskHardware hw,
+                         Perception& perception, Motion& motion)
     : cell_(cell), p_(params), hw_(hw), perception_(perception), motion_(motion) {
   KITTWIN_DEMAND(hw_.arm && hw_.gripper && hw_.camera && hw_.clock);
 }
@@ -131,9 +142,10 @@ bool KittingTask::Close() {
   const hw::GripperStatus st = hw_.gripper->GetStatus();
   int contact = 0;
   for (int i = 0; i < 3; ++i) contact += st.gDT[i] == 2 ? 1 : 0;
-  KITTWIN_LOG(kDebug, "closed from " << opening_ << ": gSTA " << int(st.gSTA) << " gDT " << int(st.gDT[0])
-                                    << int(st.gDT[1]) << int(st.gDT[2]) << " gPO " << int(st.gPO[0]) << " "
-                                    << int(st.gPO[1]) << " " << int(st.gPO[2]));
+  KITTWIN_LOG(kDebug, "closed from " << opening_ << ": gSTA " << int(st.gSTA) << " gDT "
+                                     << int(st.gDT[0]) << int(st.gDT[1]) << int(st.gDT[2])
+                                     << " gPO " << int(st.gPO[0]) << " " << int(st.gPO[1]) << " "
+                                     << int(st.gPO[2]));
   contact_position_ = std::min({st.gPO[0], st.gPO[1], st.gPO[2]});
   return contact >= 2;
 }
@@ -155,12 +167,13 @@ void KittingTask::ChooseOpening(int obj, const Blob& target, double support_z,
   SetObstacles(obj, PerceivedObstacle{"target", target.outline_W, support_z, target.top_z_W});
   const double yaws[2] = {*yaw, *yaw + M_PI};  // finger A on either side of the part
   int chosen = -1;
-  for (int p = p_.open_position; p <= std::max(p_.open_position, p_.approach_position) && chosen < 0;
-       p += p_.preshape_step) {
+  for (int p = p_.open_position;
+       p <= std::max(p_.open_position, p_.approach_position) && chosen < 0; p += p_.preshape_step) {
     SetOpening(p);
     for (double y : yaws) {
       if (motion_.IsFree(FlangeForTool({xy.x(), xy.y(), GraspToolZ(support_z)}, y, cell_.X_FT)) &&
-          motion_.IsFree(FlangeForTool({xy.x(), xy.y(), AboveToolZ(target.top_z_W)}, y, cell_.X_FT))) {
+          motion_.IsFree(
+              FlangeForTool({xy.x(), xy.y(), AboveToolZ(target.top_z_W)}, y, cell_.X_FT))) {
         chosen = p;
         *yaw = y;
         break;
@@ -180,7 +193,8 @@ void KittingTask::Open() {
   int open = opening_;
   if (contact_position_ >= 0) {
     const Pose X_WF = cell_.X_WR * hw_.arm->GetState().X_BF;
-    const int widest = std::min(open, std::max(p_.open_position, contact_position_ - p_.release_margin));
+    const int widest =
+        std::min(open, std::max(p_.open_position, contact_position_ - p_.release_margin));
     open = widest;  // nothing free: the widest, and the next move's start check says why
     for (int o = widest; o <= contact_position_ - p_.release_margin / 3; o += 10) {
       motion_.SetFingerPosition(o);
@@ -240,7 +254,8 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
   std::optional<Blob> b = Nearest(close, a.object_centroid_W);
   for (const Blob& c : close) {
     KITTWIN_LOG(kDebug, "close look at object " << obj << " (" << a.object_centroid_W.transpose()
-                                               << "): blob at " << c.centroid_W.transpose() << " top " << c.top_z_W);
+                                                << "): blob at " << c.centroid_W.transpose()
+                                                << " top " << c.top_z_W);
   }
   if (!b) {
     a.status = AttemptStatus::kNotSeen;
@@ -268,9 +283,9 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
     ChooseOpening(obj, target, support_z, grasp_xy, &yaw_g);
     if (opening_ != before) Open();
     grasp_z = GraspToolZ(support_z);
-    if (Move m = MoveFree(FlangeForTool({grasp_xy.x(), grasp_xy.y(), AboveToolZ(top_z)}, yaw_g,
-                                        cell_.X_FT),
-                          &a, "approach_object");
+    if (Move m = MoveFree(
+            FlangeForTool({grasp_xy.x(), grasp_xy.y(), AboveToolZ(top_z)}, yaw_g, cell_.X_FT), &a,
+            "approach_object");
         m != Move::kOk) {
       return m;
     }
@@ -341,12 +356,14 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
   }
 
   // 4. Close look above the matched hole, ICP for the rotation, the shift carried along.
-  const Pose X_hole_look = FlangeForCamera(
-      {overview_hole.centroid_W.x(), overview_hole.centroid_W.y(), table_z + p_.close_look_height_m},
-      yaw_g, cell_.X_FC);
+  const Pose X_hole_look =
+      FlangeForCamera({overview_hole.centroid_W.x(), overview_hole.centroid_W.y(),
+                       table_z + p_.close_look_height_m},
+                      yaw_g, cell_.X_FC);
   if (MoveFree(X_hole_look, &a, "look_hole") != Move::kOk) return;
   Blob hole = overview_hole;
-  if (std::optional<Blob> h = Nearest(perception_.Holes(Look("close_hole")), overview_hole.centroid_W)) {
+  if (std::optional<Blob> h =
+          Nearest(perception_.Holes(Look("close_hole")), overview_hole.centroid_W)) {
     hole = *h;
   }
   const double rotation = perception_.HoleRotation(last, hole, p_.robust_icp);
@@ -361,8 +378,9 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
   // 5. Place, release, retreat; with the closed loop, look at the result and correct it.
   auto place = [&](double yaw, const Eigen::Vector2d& xy, double z) -> Move {
     a.place_target_W = xy;
-    if (Move m = MoveFree(FlangeForTool({xy.x(), xy.y(), z + p_.approach_height_m}, yaw, cell_.X_FT),
-                          &a, "approach_hole");
+    if (Move m =
+            MoveFree(FlangeForTool({xy.x(), xy.y(), z + p_.approach_height_m}, yaw, cell_.X_FT), &a,
+                     "approach_hole");
         m != Move::kOk) {
       return m;
     }
@@ -381,9 +399,9 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
   if (p_.closed_loop_place) {
     double yaw = yaw_p;
     for (int c = 0; c < p_.max_place_corrections; ++c) {
-      if (MoveFree(FlangeForCamera({hole.centroid_W.x(), hole.centroid_W.y(),
-                                    table_z + p_.close_look_height_m},
-                                   yaw, cell_.X_FC),
+      if (MoveFree(FlangeForCamera(
+                       {hole.centroid_W.x(), hole.centroid_W.y(), table_z + p_.close_look_height_m},
+                       yaw, cell_.X_FC),
                    &a, "check_place") != Move::kOk) {
         return;
       }
@@ -394,16 +412,18 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
       }
       const Eigen::Vector2d err = hole.centroid_W - seen->centroid_W;
       const double rot = perception_.HoleRotation(*seen, hole, p_.robust_icp);
-      // Seated: its top is sunk into the pocket (at least half the pocket's depth below where it
-      // would stand on the plate). The depth says so more surely than the outline of a part
-      // inside its own pocket's rim (its centroid reads ~2 mm off even when it is in).
+      // Seated: its top is sunk by the whole pocket depth, within seated_margin_m, below where
+      // it would stand on the plate. The depth says so more surely than the outline of a part
+      // inside its own pocket's rim (its centroid reads ~2 mm off even when it is in). A part
+      // tipped into the pocket with one edge on the rim is sunk by only part of the depth.
       const double sunk = hole.top_z_W + height - seen->top_z_W;
-      const bool seated = p_.seated_check && sunk > 0.5 * std::abs(hole.step_m);
+      const bool seated = p_.seated_check && sunk > std::abs(hole.step_m) - p_.seated_margin_m;
       KITTWIN_LOG(kDebug, "check place of object " << obj << ": off by " << err.norm() * 1000
-                                                  << " mm, turned " << rot * 180 / M_PI
-                                                  << " deg, sunk " << sunk * 1000 << " mm");
+                                                   << " mm, turned " << rot * 180 / M_PI
+                                                   << " deg, sunk " << sunk * 1000 << " mm");
       if (seated) break;
-      if (err.norm() <= p_.place_tolerance_m && std::abs(rot) <= p_.place_angle_tolerance_rad) break;
+      if (err.norm() <= p_.place_tolerance_m && std::abs(rot) <= p_.place_angle_tolerance_rad)
+        break;
       // Pick it up where it is (centred on what the camera sees) and put it down again.
       ++a.corrections;
       grasp_xy = seen->centroid_W;
@@ -424,7 +444,8 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
         return;
       }
       yaw = yaw_g + rot;
-      if (place(yaw, hole.centroid_W, hole.top_z_W + p_.release_gap_m + above_bottom) != Move::kOk) {
+      if (place(yaw, hole.centroid_W, hole.top_z_W + p_.release_gap_m + above_bottom) !=
+          Move::kOk) {
         return;
       }
     }
@@ -462,7 +483,8 @@ TaskReport KittingTask::Run(Rng& rng, TaskObserver* observer) {
     return Look(step);
   };
   AttemptReport setup;
-  std::optional<PosedFrame> parts = overview(p_.parts_view, cell_.parts_area, "parts_overview", &setup);
+  std::optional<PosedFrame> parts =
+      overview(p_.parts_view, cell_.parts_area, "parts_overview", &setup);
   if (parts) report_.objects = perception_.Objects(*parts);
   std::optional<PosedFrame> box = overview(p_.box_view, cell_.box_area, "box_overview", &setup);
   if (box) report_.holes = perception_.Holes(*box);

@@ -72,6 +72,7 @@ StrategyParams StrategyParams::Build(const std::string& strategy, const ParamSet
   s.preshape_step = p.Int("preshape_step", s.preshape_step, 1, 255);
   s.release_margin = p.Int("release_margin", s.release_margin, 0, 255);
   s.seated_check = p.Bool("seated_check", s.seated_check);
+  s.seated_margin_m = p.Double("seated_margin_m", s.seated_margin_m, 0.0, 0.05);
   s.place_tolerance_m = p.Double("place_tolerance_m", s.place_tolerance_m, 0.0, 0.05);
   s.place_angle_tolerance_rad =
       p.Double("place_angle_tolerance_rad", s.place_angle_tolerance_rad, 0.0, 1.0);
@@ -79,8 +80,7 @@ StrategyParams StrategyParams::Build(const std::string& strategy, const ParamSet
   s.overview_height_m = p.Double("overview_height_m", s.overview_height_m, 0.2, 3.0);
   s.transit_height_m = p.Double("transit_height_m", s.transit_height_m, 0.05, 1.5);
   s.approach_height_m = p.Double("approach_height_m", s.approach_height_m, 0.005, 0.5);
-  s.fingertip_clearance_m =
-      p.Double("fingertip_clearance_m", s.fingertip_clearance_m, 0.0, 0.1);
+  s.fingertip_clearance_m = p.Double("fingertip_clearance_m", s.fingertip_clearance_m, 0.0, 0.1);
   s.release_gap_m = p.Double("release_gap_m", s.release_gap_m, -0.05, 0.1);
   s.search_radius_m = p.Double("search_radius_m", s.search_radius_m, 0.001, 0.5);
   s.parts_view = Text(p, "parts_view", s.parts_view);

@@ -14,39 +14,40 @@ namespace kittwin::task {
 struct StrategyParams {
   std::string name = "paper";
   // --- the improvements (paper: all off) ---
-  bool global_matching = false;      // Hungarian assignment instead of greedy
-  bool robust_icp = false;           // ICP with a sweep of starts instead of none
+  bool global_matching = false;        // Hungarian assignment instead of greedy
+  bool robust_icp = false;             // ICP with a sweep of starts instead of none
   bool regrasp_until_settled = false;  // grasp again until the measured shift < threshold
   double regrasp_threshold_m = 0.0015;
-  int max_grasps = 2;                // grasps before the final one counts (paper: exactly 2)
-  bool check_trajectories = false;   // re-check every plan, re-plan with new seeds on failure
+  int max_grasps = 2;               // grasps before the final one counts (paper: exactly 2)
+  bool check_trajectories = false;  // re-check every plan, re-plan with new seeds on failure
   int max_replans = 0;
-  bool closed_loop_place = false;    // look at the placed part and correct it
+  bool closed_loop_place = false;  // look at the placed part and correct it
   int max_place_corrections = 0;
-  bool preshape_fingers = false;     // open the hand only as wide as the perceived scene allows:
-  int approach_position = 150;       //   the widest of open_position, +preshape_step, ... up to
-  int release_margin = 60;           // a release opens this many counts beyond the contact
-  int preshape_step = 15;            //   approach_position whose grasp pose is collision-free with
-                                     //   the target part itself an obstacle (else open_position)
-  bool seated_check = true;                  // closed loop: a part whose top is sunk is in
-  double place_tolerance_m = 0.0012;       // closed loop: centroid offset that triggers a correction
+  bool preshape_fingers = false;      // open the hand only as wide as the perceived scene allows:
+  int approach_position = 150;        //   the widest of open_position, +preshape_step, ... up to
+  int release_margin = 60;            // a release opens this many counts beyond the contact
+  int preshape_step = 15;             //   approach_position whose grasp pose is collision-free with
+                                      //   the target part itself an obstacle (else open_position)
+  bool seated_check = true;           // closed loop: a part whose top is sunk is in
+  double seated_margin_m = 0.002;     //   (sunk by the pocket depth less this margin)
+  double place_tolerance_m = 0.0012;  // closed loop: centroid offset that triggers a correction
   double place_angle_tolerance_rad = 0.03;  // closed loop: rotation that triggers a correction
   // --- geometry of the moves ---
-  double close_look_height_m = 0.66;  // camera above the table top for close looks
-  double overview_height_m = 0.95;    // camera above the table top when no view is named
-  double transit_height_m = 0.30;     // tool point above the table top between stations
-  double approach_height_m = 0.04;    // fingertips above an object's top before descending
+  double close_look_height_m = 0.66;     // camera above the table top for close looks
+  double overview_height_m = 0.95;       // camera above the table top when no view is named
+  double transit_height_m = 0.30;        // tool point above the table top between stations
+  double approach_height_m = 0.04;       // fingertips above an object's top before descending
   double fingertip_clearance_m = 0.008;  // fingertips above the surface a part stands on when
                                          //   grasping (the fingers' lowest point over the closing)
-  double release_gap_m = 0.003;       // part bottom above the box top when released
-  double search_radius_m = 0.04;      // a close look accepts the blob nearest the expected point
+  double release_gap_m = 0.003;          // part bottom above the box top when released
+  double search_radius_m = 0.04;         // a close look accepts the blob nearest the expected point
   std::string parts_view = "parts_overview";
   std::string box_view = "box_overview";
   // --- gripper ---
   std::string gripper_mode = "basic";  // basic | pinch | wide
   int grip_speed = 128, grip_force = 60, open_position = 0, close_position = 255;
-  double settle_s = 0.3;             // wait after the fingers stop
-  std::string closing_axis = "x";    // flange axis along which the fingers close (x: finger A)
+  double settle_s = 0.3;           // wait after the fingers stop
+  std::string closing_axis = "x";  // flange axis along which the fingers close (x: finger A)
 
   /// Defaults of `strategy` ("paper" or "improved"; InputError otherwise) overridden by the
   /// section's bare keys, then by its "<strategy>.key" keys (a nested `paper:` or `improved:`

@@ -1,5 +1,9 @@
 #include "task/vision_perception.h"
 
+#include <cmath>
+
+#include "common/log.h"
+
 namespace kittwin::task {
 
 Blob BlobFromDetection(const vision::Detection& d, int id) {
@@ -71,6 +75,11 @@ double VisionPerception::HoleRotation(const Blob& object, const Blob& hole, bool
   const vision::IcpResult r =
       pipeline_.HoleRotation(by_id_.at(object.id), by_id_.at(hole.id),
                              robust ? vision::IcpMode::kRobust : vision::IcpMode::kPaper);
+  KITTWIN_LOG(
+      kDebug,
+      "ICP " << vision::ToString(robust ? vision::IcpMode::kRobust : vision::IcpMode::kPaper)
+             << ": " << r.angle_rad * 180 / M_PI << " deg, rms " << r.rms_m * 1000 << " mm, spread "
+             << r.spread_m * 1000 << " mm" << (r.symmetric ? ", symmetric" : ""));
   return r.symmetric ? 0.0 : r.angle_rad;
 }
 

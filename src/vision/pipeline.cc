@@ -93,10 +93,9 @@ DetectionResult Pipeline::DetectViews(const PosedFrame& frame, const std::vector
   const RangeFilter range(p_.range);
   const RangeFilter::Result rf = range.Apply(depth, K);
   const EdgeDetector edges(p_.edges);
-  const EdgeDetector::Result ed =
-      edges.Apply(depth, rf.keep, [&](const cv::Mat1w& filled) {
-        return RangeFilter::InRange(filled, K, rf.near_mm, rf.far_mm);
-      });
+  const EdgeDetector::Result ed = edges.Apply(depth, rf.keep, [&](const cv::Mat1w& filled) {
+    return RangeFilter::InRange(filled, K, rf.near_mm, rf.far_mm);
+  });
   const ContourFinder finder(p_.contours);
   const ContourAnalysis analysis(p_.analysis, Pca(p_.pca));
   DetectionResult out;
@@ -162,6 +161,14 @@ IcpResult Pipeline::HoleRotation(const Detection& object, const Detection& hole,
   IcpResult r = Icp(p_.icp).Align(PlanarOutline(object), PlanarOutline(hole), mode);
   if (debug) {
     debug->Save("icp_" + std::to_string(object.id) + "_" + std::to_string(hole.id), DrawIcp(r));
+  }
+  // KITTWIN_VISION_DUMP_DIR: every ICP the caller asks for is drawn there too.
+  static const char* dir = std::getenv("KITTWIN_VISION_DUMP_DIR");
+  if (dir && *dir) {
+    static std::atomic<int> counter{0};
+    char name[64];
+    std::snprintf(name, sizeof(name), "icp_%04d_%d_%d", counter++, object.id, hole.id);
+    DebugSink(dir).Save(name, DrawIcp(r));
   }
   return r;
 }

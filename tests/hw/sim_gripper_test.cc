@@ -87,11 +87,16 @@ TEST(SimGripper, ClosingOnNothingReportsNoContact) {
     const Pose X_TW = rig.Tool().inverse();
     for (const char* f : {"a", "b", "c"})
       for (int k = 1; k <= 3; ++k) {
-        const int l = rig.cell->world().FindLink(std::string("finger_") + f + "_link_" + std::to_string(k));
+        const int l =
+            rig.cell->world().FindLink(std::string("finger_") + f + "_link_" + std::to_string(k));
         const Pose X = X_TW * rig.cell->world().LinkPose(l);
-        const Eigen::Vector3d tip = X * Eigen::Vector3d(k == 1 ? 0.048 : k == 2 ? 0.037 : 0.033, 0, 0);
-        std::printf("%s finger %s link %d: origin (%+.4f %+.4f %+.4f) end (%+.4f %+.4f %+.4f)\n", when, f, k,
-                    X.translation().x(), X.translation().y(), X.translation().z(), tip.x(), tip.y(), tip.z());
+        const Eigen::Vector3d tip = X * Eigen::Vector3d(k == 1   ? 0.048
+                                                        : k == 2 ? 0.037
+                                                                 : 0.033,
+                                                        0, 0);
+        std::printf("%s finger %s link %d: origin (%+.4f %+.4f %+.4f) end (%+.4f %+.4f %+.4f)\n",
+                    when, f, k, X.translation().x(), X.translation().y(), X.translation().z(),
+                    tip.x(), tip.y(), tip.z());
       }
   };
   tips("open");
@@ -122,7 +127,21 @@ struct GraspResult {
 
 // How far (m) the gripper's phalanges reach beyond the tool point along the tool axis over the
 // whole no-contact closing motion (p = 0..255): the task's own figure (robot/gripper_geometry.h).
-double FingerReach() { return robot::FingerEnvelopeOf(GripperModel(), 0, 255).reach_m; }
+// KITTWIN_GRASP_MODE=pinch|wide measures the slips in another mode (default basic).
+GripperMode GraspMode() {
+  const char* m = getenv("KITTWIN_GRASP_MODE");
+  if (!m) return GripperMode::kBasic;
+  const std::string s = m;
+  return s == "pinch"  ? GripperMode::kPinch
+         : s == "wide" ? GripperMode::kWide
+                       : GripperMode::kBasic;
+}
+
+double FingerReach() {
+  return robot::FingerEnvelopeOf(GripperModel(), 0, 255,
+                                 static_cast<robot::GripperMode>(GraspMode()))
+      .reach_m;
+}
 
 const double kCarryAccel = getenv("KITTWIN_CARRY_A") ? atof(getenv("KITTWIN_CARRY_A")) : 4.0;
 
@@ -134,8 +153,7 @@ GraspResult GraspAndCarry(const scene::Scene& s, int i) {
   physics::World& w = rig.cell->world();
   const auto axes = geometry::ComputePrincipalAxes(s.parts[i].footprint);
   const double close_dir = yaw + axes.major_angle_rad + M_PI / 2;  // across the major axis
-  const Eigen::Vector2d c_W =
-      p_xy + Eigen::Rotation2Dd(yaw) * axes.centroid;
+  const Eigen::Vector2d c_W = p_xy + Eigen::Rotation2Dd(yaw) * axes.centroid;
   // Tool point height: the fingertips end a few mm above the table.
   Pose X_above = DownTool(Eigen::Vector3d(c_W.x(), c_W.y(), s.table_top_z() + 0.3), close_dir);
   rig.StartAt(X_above);
@@ -144,6 +162,10 @@ GraspResult GraspAndCarry(const scene::Scene& s, int i) {
   Pose X_grasp = X_above;
   X_grasp.translation().z() = s.table_top_z() + reach + 0.006;
   SimGripper& g = rig.cell->gripper();
+  if (GraspMode() != GripperMode::kBasic) {
+    g.SetMode(GraspMode());
+    g.WaitForMotion(3.0);
+  }
   if (auto m = rig.MoveTo(X_grasp, 0.25, 1.0); !m.ok()) {
     std::printf("descent failed: %s\n", m.message.c_str());
     return r;
@@ -211,10 +233,11 @@ TEST(SimGripper, EveryPartIsStillHeldAfterTheCarryAt1MetrePerSecond) {
   const scene::Scene& s = S();
   for (int i = 0; i < static_cast<int>(s.parts.size()); ++i) {
     const GraspResult r = GraspAndCarry(s, i);
-    std::printf("held %-10s gPO %3d %3d %3d | closure %.3f mm %.3f deg | carry slip %.3f mm "
-                "%.3f deg | height %.1f mm\n",
-                s.parts[i].name.c_str(), r.status.gPO[0], r.status.gPO[1], r.status.gPO[2],
-                r.closure_mm, r.closure_deg, r.carry_mm, r.carry_deg, r.drop_z * 1e3);
+    std::printf(
+        "held %-10s gPO %3d %3d %3d | closure %.3f mm %.3f deg | carry slip %.3f mm "
+        "%.3f deg | height %.1f mm\n",
+        s.parts[i].name.c_str(), r.status.gPO[0], r.status.gPO[1], r.status.gPO[2], r.closure_mm,
+        r.closure_deg, r.carry_mm, r.carry_deg, r.drop_z * 1e3);
     ASSERT_TRUE(r.ok) << s.parts[i].name;
     EXPECT_TRUE(r.status.InContact()) << s.parts[i].name;
     EXPECT_GT(r.drop_z, 0.15) << s.parts[i].name << " dropped";
@@ -229,11 +252,12 @@ TEST(SimGripper, DISABLED_EveryPartHoldsByFrictionWhenCarriedAt1MetrePerSecond) 
   const scene::Scene& s = S();
   for (int i = 0; i < static_cast<int>(s.parts.size()); ++i) {
     const GraspResult r = GraspAndCarry(s, i);
-    std::printf("grasp %-10s gSTA %d gDT %d%d%d gPO %3d %3d %3d | closure %.3f mm %.3f deg | "
-                "carry slip %.3f mm %.3f deg | height %.1f mm\n",
-                s.parts[i].name.c_str(), r.status.gSTA, r.status.gDT[0], r.status.gDT[1],
-                r.status.gDT[2], r.status.gPO[0], r.status.gPO[1], r.status.gPO[2], r.closure_mm,
-                r.closure_deg, r.carry_mm, r.carry_deg, r.drop_z * 1e3);
+    std::printf(
+        "grasp %-10s gSTA %d gDT %d%d%d gPO %3d %3d %3d | closure %.3f mm %.3f deg | "
+        "carry slip %.3f mm %.3f deg | height %.1f mm\n",
+        s.parts[i].name.c_str(), r.status.gSTA, r.status.gDT[0], r.status.gDT[1], r.status.gDT[2],
+        r.status.gPO[0], r.status.gPO[1], r.status.gPO[2], r.closure_mm, r.closure_deg, r.carry_mm,
+        r.carry_deg, r.drop_z * 1e3);
     ASSERT_TRUE(r.ok) << s.parts[i].name;
     EXPECT_TRUE(r.status.InContact()) << s.parts[i].name;
     EXPECT_GT(r.drop_z, 0.15) << s.parts[i].name << " dropped";
