@@ -36,7 +36,9 @@ btMatrix3x3 ToBt(const Eigen::Matrix3d& R) {
   return btMatrix3x3(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1),
                      R(2, 2));
 }
-btTransform ToBt(const Pose& X) { return btTransform(ToBt(Eigen::Matrix3d(X.linear())), ToBt(Eigen::Vector3d(X.translation()))); }
+btTransform ToBt(const Pose& X) {
+  return btTransform(ToBt(Eigen::Matrix3d(X.linear())), ToBt(Eigen::Vector3d(X.translation())));
+}
 
 Pose ToPose(const btTransform& t) {
   Pose X = Pose::Identity();
@@ -100,7 +102,8 @@ std::vector<geometry::ConvexPrism> BoxPrisms(const scene::BoxSpec& box) {
       if (clear)
         out.push_back({hull.outer, floor_z, zf});
       else
-        for (const auto& piece : geometry::ConvexPieces(outlines[k])) out.push_back({piece, floor_z, zf});
+        for (const auto& piece : geometry::ConvexPieces(outlines[k]))
+          out.push_back({piece, floor_z, zf});
     }
   }
   return out;
@@ -311,9 +314,15 @@ namespace {
 geometry::TriangleMesh GeometryMesh(const robot::Geometry& g) {
   geometry::TriangleMesh m;
   switch (g.type) {
-    case robot::Geometry::Type::kBox: m = geometry::MakeBox(g.box_size); break;
-    case robot::Geometry::Type::kCylinder: m = geometry::MakeCylinder(g.radius, g.length, 32); break;
-    case robot::Geometry::Type::kSphere: m = geometry::MakeSphere(g.radius, 16); break;
+    case robot::Geometry::Type::kBox:
+      m = geometry::MakeBox(g.box_size);
+      break;
+    case robot::Geometry::Type::kCylinder:
+      m = geometry::MakeCylinder(g.radius, g.length, 32);
+      break;
+    case robot::Geometry::Type::kSphere:
+      m = geometry::MakeSphere(g.radius, 16);
+      break;
     case robot::Geometry::Type::kMesh: {
       m = geometry::LoadMesh(g.mesh);
       for (auto& v : m.vertices) v = v.cwiseProduct(g.mesh_scale);
@@ -340,7 +349,8 @@ std::unique_ptr<btCollisionShape> GeometryShape(const robot::Geometry& g, double
       geometry::TriangleMesh m = geometry::LoadMesh(g.mesh);
       auto hull = std::make_unique<btConvexHullShape>();
       hull->setMargin(margin);
-      for (const auto& v : m.vertices) hull->addPoint(ToBt(Eigen::Vector3d(v.cwiseProduct(g.mesh_scale))), false);
+      for (const auto& v : m.vertices)
+        hull->addPoint(ToBt(Eigen::Vector3d(v.cwiseProduct(g.mesh_scale))), false);
       hull->recalcLocalAabb();
       s = std::move(hull);
       return s;
@@ -454,7 +464,8 @@ void World::Impl::BuildRobot(const robot::RobotModel& arm, const robot::RobotMod
   for (auto& l : links) {
     for (const auto& g : l.link->visuals) geometry::Append(l.visual, GeometryMesh(g));
     if (l.link->collisions.empty()) continue;
-    auto compound = std::make_unique<btCompoundShape>(true, static_cast<int>(l.link->collisions.size()));
+    auto compound =
+        std::make_unique<btCompoundShape>(true, static_cast<int>(l.link->collisions.size()));
     for (const auto& g : l.link->collisions) {
       auto s = GeometryShape(g, options.margin_m);
       compound->addChildShape(ToBt(l.X_LB.inverse() * g.X_LG), s.get());
@@ -491,7 +502,8 @@ void World::Impl::BuildRobot(const robot::RobotModel& arm, const robot::RobotMod
   for (size_t j = 0; j < dof_link.size(); ++j) {
     const RobotLink& l = links[dof_link[j]];
     const double effort = l.joint->effort > 0 ? l.joint->effort : 100.0;
-    auto m = std::make_unique<btMultiBodyJointMotor>(mb, l.mb_link, 0, 0.0, effort * options.step_s);
+    auto m =
+        std::make_unique<btMultiBodyJointMotor>(mb, l.mb_link, 0, 0.0, effort * options.step_s);
     m->setPositionTarget(0.0, 0.2);
     m->setVelocityTarget(0.0, 1.0);
     world->addMultiBodyConstraint(m.get());
@@ -501,7 +513,7 @@ void World::Impl::BuildRobot(const robot::RobotModel& arm, const robot::RobotMod
     if (options.joint_limits && l.joint->type != robot::Joint::Type::kContinuous && range > 0 &&
         range < 2 * M_PI - 1e-6) {
       auto lim = std::make_unique<btMultiBodyJointLimitConstraint>(mb, l.mb_link, l.joint->lower,
-                                                                    l.joint->upper);
+                                                                   l.joint->upper);
       world->addMultiBodyConstraint(lim.get());
       dof_limit.resize(j + 1, nullptr);
       dof_limit[j] = lim.get();
@@ -524,8 +536,8 @@ World::World(const scene::Scene& scene, const scene::Layout& layout, const robot
   if (layout.X_WP.size() != scene.parts.size())
     throw InputError("physics: the layout has " + std::to_string(layout.X_WP.size()) +
                      " part poses for " + std::to_string(scene.parts.size()) + " parts");
-  I.world = std::make_unique<CellDynamicsWorld>(&I.dispatcher, &I.broadphase, &I.solver,
-                                                &I.config, options.contact_islands);
+  I.world = std::make_unique<CellDynamicsWorld>(&I.dispatcher, &I.broadphase, &I.solver, &I.config,
+                                                options.contact_islands);
   btMultiBodyDynamicsWorld& w = *I.world;
   w.setGravity(btVector3(0, 0, -9.81));
   btContactSolverInfo& si = w.getSolverInfo();
@@ -641,6 +653,12 @@ Eigen::Vector3d World::TruePartAngularVelocity(int i) const {
   return ToEigen(impl_->Part(i)->getAngularVelocity());
 }
 
+void World::LockPartRotation(int i) {
+  auto* b = const_cast<btRigidBody*>(impl_->Part(i));
+  b->setAngularFactor(btVector3(0, 0, 0));
+  b->setAngularVelocity(btVector3(0, 0, 0));
+}
+
 Pose World::TrueBoxPose() const { return impl_->X_WB; }
 
 Pose World::TruePocketPose(int pocket) const {
@@ -689,19 +707,23 @@ std::vector<VisualBody> World::VisualBodies() const {
   out.push_back({&I.table_mesh, I.X_WTable, Eigen::Vector3f(0.55f, 0.42f, 0.30f)});
   if (!I.box_mesh.empty()) out.push_back({&I.box_mesh, I.X_WB, Eigen::Vector3f(0.2f, 0.35f, 0.7f)});
   for (int i = 0; i < num_parts(); ++i)
-    if (has_part(i)) out.push_back({&I.part_meshes[i], TruePartPose(i), Eigen::Vector3f(0.9f, 0.5f, 0.1f)});
+    if (has_part(i))
+      out.push_back({&I.part_meshes[i], TruePartPose(i), Eigen::Vector3f(0.9f, 0.5f, 0.1f)});
   for (size_t k = 0; k < I.links.size(); ++k) {
     const RobotLink& l = I.links[k];
     if (l.visual.empty()) continue;
-    out.push_back({&l.visual, LinkPose(static_cast<int>(k)),
-                   l.gripper ? Eigen::Vector3f(0.15f, 0.15f, 0.15f) : Eigen::Vector3f(0.6f, 0.65f, 0.7f)});
+    out.push_back(
+        {&l.visual, LinkPose(static_cast<int>(k)),
+         l.gripper ? Eigen::Vector3f(0.15f, 0.15f, 0.15f) : Eigen::Vector3f(0.6f, 0.65f, 0.7f)});
   }
   return out;
 }
 
 bool World::has_robot() const { return impl_->mb != nullptr; }
 int World::num_joints() const { return static_cast<int>(impl_->dof_link.size()); }
-const robot::Joint& World::joint(int j) const { return *impl_->links.at(impl_->dof_link.at(j)).joint; }
+const robot::Joint& World::joint(int j) const {
+  return *impl_->links.at(impl_->dof_link.at(j)).joint;
+}
 int World::FindJoint(const std::string& name) const {
   for (int j = 0; j < num_joints(); ++j)
     if (joint(j).name == name) return j;
@@ -764,9 +786,12 @@ bool World::LinkTouches(int link, int part, double distance_m) const {
   for (int m = 0; m < d->getNumManifolds(); ++m) {
     const btPersistentManifold* pm = d->getManifoldByIndexInternal(m);
     const btCollisionObject* other = nullptr;
-    if (pm->getBody0() == col) other = pm->getBody1();
-    else if (pm->getBody1() == col) other = pm->getBody0();
-    else continue;
+    if (pm->getBody0() == col)
+      other = pm->getBody1();
+    else if (pm->getBody1() == col)
+      other = pm->getBody0();
+    else
+      continue;
     if (I.RobotLinkOf(other) >= 0) continue;
     if (part >= 0 && other->getUserIndex() != part) continue;
     if (part == -1 && other->getUserIndex() < 0) continue;
@@ -785,11 +810,15 @@ double World::LinkContactForce(int link) const {
   for (int m = 0; m < d->getNumManifolds(); ++m) {
     const btPersistentManifold* pm = d->getManifoldByIndexInternal(m);
     const btCollisionObject* other = nullptr;
-    if (pm->getBody0() == col) other = pm->getBody1();
-    else if (pm->getBody1() == col) other = pm->getBody0();
-    else continue;
+    if (pm->getBody0() == col)
+      other = pm->getBody1();
+    else if (pm->getBody1() == col)
+      other = pm->getBody0();
+    else
+      continue;
     if (I.RobotLinkOf(other) >= 0) continue;
-    for (int c = 0; c < pm->getNumContacts(); ++c) impulse += pm->getContactPoint(c).getAppliedImpulse();
+    for (int c = 0; c < pm->getNumContacts(); ++c)
+      impulse += pm->getContactPoint(c).getAppliedImpulse();
   }
   return impulse / I.options.step_s;
 }

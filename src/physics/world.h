@@ -36,19 +36,19 @@ struct WorldOptions {
   double cfm = 0.0;              // physics.cfm
   double finger_friction = 2.0;  // physics.finger_friction (Bullet multiplies: 2.0 x PLA 0.5 = 1.0)
   double finger_spinning_friction_m = 0.01;  // physics.finger_spinning_friction_m: pad radius
-  double table_friction = 0.6;   // physics.table_friction
-  double box_friction = 0.6;     // physics.box_friction
-  double robot_friction = 0.5;   // physics.robot_friction (arm links)
-  bool friction_anchors = true;  // physics.friction_anchors
-  bool allow_sleep = true;       // physics.allow_sleep: resting parts deactivate
+  double table_friction = 0.6;               // physics.table_friction
+  double box_friction = 0.6;                 // physics.box_friction
+  double robot_friction = 0.5;               // physics.robot_friction (arm links)
+  bool friction_anchors = true;              // physics.friction_anchors
+  bool allow_sleep = true;                   // physics.allow_sleep: resting parts deactivate
   /// physics.contact_islands: simulation islands joined by contact points only (Bullet joins
   /// every AABB overlap, which kept resting parts near the arm awake); false = Bullet's islands.
   bool contact_islands = true;
   /// physics.box_hull_fillers: under each shallower pocket one convex filler prism instead of
   /// the scene's partition of it (parts sank 1.5 mm into those slivers).
   bool box_hull_fillers = true;
-  bool joint_limits = true;      // physics.joint_limits: limit constraints on finite-range joints
-  double residual_threshold = 0.0;   // physics.residual_threshold: solver stops below it
+  bool joint_limits = true;  // physics.joint_limits: limit constraints on finite-range joints
+  double residual_threshold = 0.0;  // physics.residual_threshold: solver stops below it
   /// Parts to create (indices into scene.parts); empty = all. For tests of one part alone.
   std::vector<int> only_parts;
 
@@ -78,12 +78,15 @@ class World {
   const WorldOptions& options() const;
 
   // ---- Truth: simulator and scoring only ----------------------------------------------------
-  int num_parts() const;              // scene.parts.size()
-  bool has_part(int part) const;      // false when left out by options.only_parts
-  Pose TruePartPose(int part) const;  // X_WP; InputError for an absent part
-  Eigen::Vector3d TruePartVelocity(int part) const;         // of the origin of P, m/s
+  int num_parts() const;                             // scene.parts.size()
+  bool has_part(int part) const;                     // false when left out by options.only_parts
+  Pose TruePartPose(int part) const;                 // X_WP; InputError for an absent part
+  Eigen::Vector3d TruePartVelocity(int part) const;  // of the origin of P, m/s
   Eigen::Vector3d TruePartAngularVelocity(int part) const;  // rad/s
-  Pose TrueBoxPose() const;           // X_WB
+  /// Tests of geometry only: the part may translate but no longer turn (Bullet's angular factor
+  /// 0), so a drop shows whether its outline passes an opening without tipping through it.
+  void LockPartRotation(int part);
+  Pose TrueBoxPose() const;               // X_WB
   Pose TruePocketPose(int pocket) const;  // X_WH
   /// The paper's criterion: every corner of the part's footprint lies inside the pocket's
   /// outline (xy in H; outside by at most margin_m counts as inside: the collision edges are

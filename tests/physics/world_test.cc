@@ -5,15 +5,16 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 
 #include "common/rng.h"
 #include "geometry/polygon_ops.h"
+#include "physics_test_util.h"
 #include "robot/ur10_kinematics.h"
 #include "robot/urdf_loader.h"
-#include "physics_test_util.h"
 
 namespace kittwin::physics {
 namespace {
@@ -62,10 +63,11 @@ TEST_F(WorldTest, EveryPartSettlesOnTheTableWithoutJitterOrPenetration) {
     const double drift = (X1.translation() - X0.translation()).norm();
     const double turn = AngleBetween(X0.linear(), X1.linear());
     const double height = X1.translation().z() - s.table_top_z();
-    std::printf("drop %-10s impact pen %.3f mm, rest pen %.4f mm, drift %.4f mm / %.4f deg, "
-                "bottom at %+.4f mm\n",
-                s.parts[i].name.c_str(), peak * 1e3, rest_pen * 1e3, drift * 1e3,
-                turn * 180 / M_PI, height * 1e3);
+    std::printf(
+        "drop %-10s impact pen %.3f mm, rest pen %.4f mm, drift %.4f mm / %.4f deg, "
+        "bottom at %+.4f mm\n",
+        s.parts[i].name.c_str(), peak * 1e3, rest_pen * 1e3, drift * 1e3, turn * 180 / M_PI,
+        height * 1e3);
     EXPECT_LT(drift, 1e-4) << s.parts[i].name;
     EXPECT_LT(rest_pen, 5e-4) << s.parts[i].name;
     EXPECT_LT(std::abs(height), 5e-4) << s.parts[i].name;
@@ -74,13 +76,17 @@ TEST_F(WorldTest, EveryPartSettlesOnTheTableWithoutJitterOrPenetration) {
 }
 
 // Releases part `i` 3 mm above pocket `k`, offset (dx, dy) in H and turned by dyaw about the
-// pocket's centre, lets it fall for 1.5 s and returns whether it ended fully inside.
+// pocket's centre, lets it fall for 1.5 s and returns whether it ended fully inside. With
+// `no_tipping` the part can only translate (World::LockPartRotation).
 struct Drop {
   bool inside = false;
   double bottom_z_H = 0.0;  // lowest footprint corner in H at the end
   double rest_pen = 0.0;
+  double max_tilt_rad = 0.0;  // largest tilt from upright during the fall
 };
-Drop DropInPocket(const scene::Scene& s, int i, int k, double dx, double dy, double dyaw) {
+
+Drop DropInPocket(const scene::Scene& s, int i, int k, double dx, double dy, double dyaw,
+                  bool no_tipping = false) {
   scene::Layout layout = ParkedLayout(s, BoxPose(s));
   const Pose X_WH = layout.X_WB * s.box.pockets[k].X_BH;
   Pose X_HP0 = s.box.pockets[k].X_HP;
@@ -88,8 +94,14 @@ Drop DropInPocket(const scene::Scene& s, int i, int k, double dx, double dy, dou
   X_HP0.translation().z() = 0.0;
   layout.X_WP[i] = X_WH * PoseFromXyzRpy(dx, dy, 0.003, 0, 0, dyaw) * X_HP0;
   World w(s, layout, nullptr, nullptr, OnlyPart(i));
-  w.StepFor(1.5);
+  if (no_tipping) w.LockPartRotation(i);
   Drop d;
+  const double t_end = w.time_s() + 1.5;
+  while (w.time_s() < t_end) {
+    w.Step();
+    const double up = std::clamp(w.TruePartPose(i).linear()(2, 2), -1.0, 1.0);
+    d.max_tilt_rad = std::max(d.max_tilt_rad, std::acos(up));
+  }
   d.inside = w.PartFullyInPocket(i, k);
   d.rest_pen = w.MaxPenetration(i);
   const Pose X_HP = w.TruePocketPose(k).inverse() * w.TruePartPose(i);
@@ -104,7 +116,8 @@ TEST_F(WorldTest, EveryPartSeatsInItsPocketCentredAndWithinTheClearance) {
   for (int k = 0; k < static_cast<int>(s.box.pockets.size()); ++k) {
     const int i = s.box.pockets[k].part;
     const double d = 0.0015;
-    const double offsets[][2] = {{0, 0}, {d, 0}, {-d, 0}, {0, d}, {0, -d}, {d * M_SQRT1_2, -d * M_SQRT1_2}};
+    const double offsets[][2] = {{0, 0}, {d, 0},  {-d, 0},
+                                 {0, d}, {0, -d}, {d * M_SQRT1_2, -d * M_SQRT1_2}};
     for (const auto& o : offsets) {
       const Drop r = DropInPocket(s, i, k, o[0], o[1], 0.0);
       std::printf("seat %-10s offset (%+.1f, %+.1f) mm: %s, bottom %+.3f mm, rest pen %.4f mm\n",
@@ -116,46 +129,59 @@ TEST_F(WorldTest, EveryPartSeatsInItsPocketCentredAndWithinTheClearance) {
   }
 }
 
-// DISABLED: on the committed paper cell, No.5 shifted -4 mm along x and No.7 shifted +4 mm
-// along y tip in and seat (every other 4 mm shift and every 10 degree turn stays out). Whether
-// that is physical tipping that the skip rule below misjudges or a clearance error is not yet
-// known; the issue stays open until it is. Run with --gtest_also_run_disabled_tests.
-TEST_F(WorldTest, DISABLED_EveryPartStaysOutShifted4mmOrTurned10Degrees) {
+// The clearance is physical: shifted 4 mm (1.75 mm beyond the 2.25 mm gap on one side), no part
+// passes the pocket's opening, round ones included, when it cannot tip. This is the geometry on
+// its own; the free drops below add the dynamics.
+TEST_F(WorldTest, EveryPartShifted4mmCannotPassItsPocketWithoutTipping) {
   const scene::Scene& s = S();
+  const double d = 0.004;
   for (int k = 0; k < static_cast<int>(s.box.pockets.size()); ++k) {
     const int i = s.box.pockets[k].part;
-    if (s.parts[i].rotationally_symmetric) continue;  // RoundPartCannotEnter below
+    const double cases[][2] = {{d, 0}, {-d, 0}, {0, d}, {0, -d}};
+    for (const auto& c : cases) {
+      const Drop r = DropInPocket(s, i, k, c[0], c[1], 0.0, /*no_tipping=*/true);
+      std::printf("upright %-10s shift (%+.1f, %+.1f) mm: %s, bottom %+.3f mm\n",
+                  s.parts[i].name.c_str(), c[0] * 1e3, c[1] * 1e3, r.inside ? "INSIDE" : "out",
+                  r.bottom_z_H * 1e3);
+      EXPECT_FALSE(r.inside) << s.parts[i].name << " " << c[0] << " " << c[1];
+      // It rests on the rim: its bottom at the plate's top (within the collision margin).
+      EXPECT_GT(r.bottom_z_H, -0.001) << s.parts[i].name << " " << c[0] << " " << c[1];
+    }
+  }
+}
+
+// Free drops. Turned 10 degrees (unless round) a part stays out. Shifted 4 mm its centre of mass
+// is over the pocket: it tips onto the rim, and a part whose rim contact is too steep for the
+// friction (part 0.45 x box 0.6: mu 0.27 in Bullet's product, tan 15 deg) slides off it and
+// seats, as a real one can (No.5 shifted -x, No.7 shifted +y and the round No.3 every way on the
+// paper cell). What must not
+// happen is a shifted part dropping in upright, which would mean the gap is wider than built: a
+// part that ends inside must have tipped on the way (by more than 5 degrees).
+TEST_F(WorldTest, EveryPartStaysOutTurned10DegreesAndEntersShiftedOnlyByTipping) {
+  const scene::Scene& s = S();
+  int tipped_in = 0;
+  for (int k = 0; k < static_cast<int>(s.box.pockets.size()); ++k) {
+    const int i = s.box.pockets[k].part;
     const double d = 0.004, t = 10 * M_PI / 180;
     const double cases[][3] = {{d, 0, 0}, {-d, 0, 0}, {0, d, 0}, {0, -d, 0}, {0, 0, t}, {0, 0, -t}};
     for (const auto& c : cases) {
-      // A part shifted across a short extent w can tip into the pocket (its centre of mass is
-      // over it) and slide off the rim when tipping by asin(depth / w) narrows its projection
-      // w (1 - cos) by more than the overlap 4 mm - clearance/2: physically right, not tested.
-      if (c[2] == 0.0) {
-        const Eigen::Vector2d dir = Eigen::Vector2d(c[0], c[1]).normalized();
-        const Pose X_HP = s.box.pockets[k].X_HP;
-        double lo = 1e9, hi = -1e9;
-        for (const auto& v : s.parts[i].footprint.outer) {
-          const double x = dir.dot((X_HP * Eigen::Vector3d(v.x(), v.y(), 0)).head<2>());
-          lo = std::min(lo, x);
-          hi = std::max(hi, x);
-        }
-        const double w = hi - lo, depth = s.box.pockets[k].depth_m;
-        const double shrink = depth < w ? w * (1 - std::cos(std::asin(depth / w))) : w;
-        if (shrink > d - 0.5 * s.box.clearance_m) {
-          std::printf("refuse %-10s shift (%+.1f, %+.1f) mm: skipped, tipping narrows it by %.2f mm "
-                      "> %.2f mm overlap\n", s.parts[i].name.c_str(), c[0] * 1e3, c[1] * 1e3,
-                      shrink * 1e3, (d - 0.5 * s.box.clearance_m) * 1e3);
-          continue;
-        }
-      }
+      const bool turned = c[2] != 0.0;
+      if (turned && s.parts[i].rotationally_symmetric) continue;  // turning a round part is nothing
       const Drop r = DropInPocket(s, i, k, c[0], c[1], c[2]);
-      std::printf("refuse %-10s shift (%+.1f, %+.1f) mm turn %+.0f deg: %s, bottom %+.3f mm\n",
-                  s.parts[i].name.c_str(), c[0] * 1e3, c[1] * 1e3, c[2] * 180 / M_PI,
-                  r.inside ? "INSIDE" : "out", r.bottom_z_H * 1e3);
-      EXPECT_FALSE(r.inside) << s.parts[i].name << " " << c[0] << " " << c[1] << " " << c[2];
+      std::printf(
+          "free %-10s shift (%+.1f, %+.1f) mm turn %+.0f deg: %s, bottom %+.3f mm, "
+          "tilted up to %.1f deg\n",
+          s.parts[i].name.c_str(), c[0] * 1e3, c[1] * 1e3, c[2] * 180 / M_PI,
+          r.inside ? "INSIDE" : "out", r.bottom_z_H * 1e3, r.max_tilt_rad * 180 / M_PI);
+      if (turned) {
+        EXPECT_FALSE(r.inside) << s.parts[i].name << " turned " << c[2];
+      } else if (r.inside) {
+        ++tipped_in;
+        EXPECT_GT(r.max_tilt_rad, 5 * M_PI / 180) << s.parts[i].name << " fell in upright";
+      }
     }
   }
+  std::printf("%d of the 4 mm shifts tipped in\n", tipped_in);
 }
 
 // A round part shifted 4 mm has its centre of mass over the pocket: it tips in and may seat,
