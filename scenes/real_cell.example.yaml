@@ -95,6 +95,7 @@ hardware:
     registration: false
     frame_timeout_s: 2.0
     oni_repeat: false
+    fov_deg: [57.5, 45.0]         # hfov, vfov; used only if the device or .oni reports none
   hand_eye:                       # MEASURE: camera (OpenCV axes) in the flange frame, calibrated
     translation_m: [0.0, 0.095, 0.035]
     rpy_rad: [0.0, 0.0, 0.0]

@@ -45,6 +45,8 @@ TEST(RealConfigTest, MinimalConfigGetsTheDocumentedDefaults) {
   EXPECT_EQ(c.camera.device, "any");
   EXPECT_EQ(c.camera.width, 640);
   EXPECT_EQ(c.camera.fps, 30);
+  EXPECT_EQ(c.camera.fov_deg[0], 0.0);  // not set: only a device without a FOV needs it
+  EXPECT_EQ(c.camera.fov_deg[1], 0.0);
   EXPECT_NEAR(c.X_FC.translation().y(), 0.095, 1e-12);
 }
 
@@ -57,6 +59,7 @@ TEST(RealConfigTest, EveryKeyCanBeSet) {
   p.Set("gripper.unit_id", "9");
   p.Set("camera.device", "recordings/cell.oni");
   p.Set("camera.colour", "false");
+  p.Set("camera.fov_deg", "58, 45.5");
   p.Set("hand_eye.rpy_rad", "0,0,1.5707963");
   const RealCellConfig c = ParseRealCellConfig(p);
   EXPECT_EQ(c.arm.rtde_port, 40004);
@@ -65,8 +68,10 @@ TEST(RealConfigTest, EveryKeyCanBeSet) {
   EXPECT_EQ(c.gripper.unit_id, 9);
   EXPECT_EQ(c.camera.device, "recordings/cell.oni");
   EXPECT_FALSE(c.camera.colour);
+  EXPECT_DOUBLE_EQ(c.camera.fov_deg[0], 58.0);
+  EXPECT_DOUBLE_EQ(c.camera.fov_deg[1], 45.5);
   EXPECT_NEAR(c.X_FC.linear()(1, 0), 1.0, 1e-6);
-  EXPECT_EQ(RealCellConfigKeys().size(), 36u);
+  EXPECT_EQ(RealCellConfigKeys().size(), 37u);
 }
 
 TEST(RealConfigTest, MissingRequiredKeysAreNamed) {
@@ -100,6 +105,9 @@ TEST(RealConfigTest, BadValuesNameKeyAndValue) {
       {"arm.joint_max_rad", "1,1,1,1,1,7", "outside"},
       {"camera.colour", "maybe", "not a boolean"},
       {"gripper.unit_id", "300", "outside"},
+      {"camera.fov_deg", "57.5", "must be 2 comma-separated numbers"},
+      {"camera.fov_deg", "57.5,200", "outside"},
+      {"camera.fov_deg", "wide,45", "'wide' is not a number"},
   };
   for (const auto& c : cases) {
     ParamSet p = Minimal();
@@ -137,6 +145,8 @@ TEST(RealConfigTest, TheExampleCellFileLoadsAndParses) {
   EXPECT_DOUBLE_EQ(c.arm.limits.q_max_rad[1], 0.0);
   EXPECT_DOUBLE_EQ(c.arm.limits.workspace_min_m.z(), 0.03);
   EXPECT_EQ(c.camera.device, "any");
+  EXPECT_DOUBLE_EQ(c.camera.fov_deg[0], 57.5);
+  EXPECT_DOUBLE_EQ(c.camera.fov_deg[1], 45.0);
   // The twin's camera mount and the calibrated hand-eye agree in the example.
   EXPECT_LT((c.X_FC.translation() - s.camera.X_FC.translation()).norm(), 1e-12);
   // Every declared key is in the example, so it documents them all.

@@ -113,6 +113,7 @@ std::vector<std::string> RealCellConfigKeys() {
           "camera.registration",
           "camera.frame_timeout_s",
           "camera.oni_repeat",
+          "camera.fov_deg",
           "hand_eye.translation_m",
           "hand_eye.rpy_rad"};
 }
@@ -179,6 +180,10 @@ RealCellConfig ParseRealCellConfig(const ParamSet& p) {
   k.registration = p.Bool("camera.registration", false);
   k.frame_timeout_s = p.Double("camera.frame_timeout_s", 2.0, 0.05, 30.0);
   k.oni_repeat = p.Bool("camera.oni_repeat", false);
+  // Only used when the device or .oni reports no field of view; absent = not set (then such a
+  // device fails to open, rather than getting made-up intrinsics).
+  const auto fov = Numbers(p, "camera.fov_deg", 2, 1.0, 179.0, {0.0, 0.0});
+  k.fov_deg = {fov[0], fov[1]};
 
   Require(p, "hand_eye.translation_m", "camera origin \"x,y,z\" in the flange frame, m");
   Require(p, "hand_eye.rpy_rad", "camera roll,pitch,yaw in the flange frame, rad");
