@@ -19,7 +19,8 @@ struct Frames {
     noise.enabled = true;
     const Pose Xo = testing::LookDown(0.0, 0.3, 0.9, 0.1, 0.1);
     const Pose Xh = testing::LookDown(0.0, -0.3, 0.95, -0.1, -0.1);
-    objects = testing::Render(testing::BuildScene(parts, layout, 0.00225, true, &Xo), Xo, noise, rng);
+    objects =
+        testing::Render(testing::BuildScene(parts, layout, 0.00225, true, &Xo), Xo, noise, rng);
     holes = testing::Render(testing::BuildScene(parts, layout, 0.00225, true, &Xh), Xh, noise, rng);
   }
 };
@@ -37,7 +38,11 @@ cv::Mat Depth(const PosedFrame& f) {
 void BM_RangeFilter(benchmark::State& st) {
   const auto& f = F().objects;
   const RangeFilter r;
-  for (auto _ : st) benchmark::DoNotOptimize(r.Apply(Depth(f), f.frame.K));
+  RangeFilter::Result res;  // reused, as the pipeline does
+  for (auto _ : st) {
+    r.Apply(Depth(f), f.frame.K, res);
+    benchmark::DoNotOptimize(res.kept);
+  }
 }
 BENCHMARK(BM_RangeFilter)->Unit(benchmark::kMillisecond);
 
@@ -45,7 +50,11 @@ void BM_EdgeDetector(benchmark::State& st) {
   const auto& f = F().objects;
   const auto rf = RangeFilter().Apply(Depth(f), f.frame.K);
   const EdgeDetector e;
-  for (auto _ : st) benchmark::DoNotOptimize(e.Apply(Depth(f), rf.keep));
+  EdgeDetector::Result res;  // reused, as the pipeline does
+  for (auto _ : st) {
+    e.Apply(Depth(f), rf.keep, {}, res);
+    benchmark::DoNotOptimize(res.kept.data);
+  }
 }
 BENCHMARK(BM_EdgeDetector)->Unit(benchmark::kMillisecond);
 

@@ -8,6 +8,19 @@
 namespace kittwin::vision {
 namespace {
 
+// cv::findContours on the bounding box of the image's non-zero pixels only, with the box's corner
+// as the offset: findContours pads its input with a zero border and traces only non-zero pixels,
+// so the contours, their order and the hierarchy are those of the whole image, but the copy it
+// makes of its input (and the scan) cover the box, not the frame.
+void FindContoursInBox(const cv::Mat1b& image, std::vector<std::vector<cv::Point>>& contours,
+                       std::vector<cv::Vec4i>& hierarchy, int mode) {
+  const cv::Rect box = cv::boundingRect(image);
+  contours.clear();
+  hierarchy.clear();
+  if (box.empty()) return;
+  cv::findContours(image(box), contours, hierarchy, mode, cv::CHAIN_APPROX_NONE, box.tl());
+}
+
 double Median(std::vector<double>& v) {
   if (v.empty()) return 0;
   const size_t mid = v.size() / 2;
@@ -33,7 +46,7 @@ std::vector<std::vector<cv::Point>> ContourFinder::OpenEdges(const cv::Mat1b& ed
                                                              int min_length_px) {
   std::vector<std::vector<cv::Point>> contours, open;
   std::vector<cv::Vec4i> hierarchy;
-  cv::findContours(edges.clone(), contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE);
+  FindContoursInBox(edges, contours, hierarchy, cv::RETR_CCOMP);
   for (size_t i = 0; i < contours.size(); ++i) {
     if (hierarchy[i][3] < 0 && hierarchy[i][2] < 0 &&
         static_cast<int>(contours[i].size()) >= min_length_px) {
@@ -50,7 +63,7 @@ std::vector<Candidate> ContourFinder::Find(const cv::Mat1b& edges, const cv::Mat
   std::vector<cv::Vec4i> hierarchy;
   // RETR_CCOMP: level 1 = outer borders of edge components, level 2 = the holes in them, i.e.
   // the regions the edges enclose (a part's top face, a pocket, the box plate).
-  cv::findContours(edges.clone(), contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE);
+  FindContoursInBox(edges, contours, hierarchy, cv::RETR_CCOMP);
   const HeightModel hm(K, X_WC);
   const cv::Rect image(0, 0, edges.cols, edges.rows);
   const cv::Mat k3 = cv::getStructuringElement(cv::MORPH_RECT, {3, 3});
@@ -60,8 +73,8 @@ std::vector<Candidate> ContourFinder::Find(const cv::Mat1b& edges, const cv::Mat
     cv::Mat1b inside, eroded, grown_gap, grown_out, grown_reach, band_in, band_out, feature, closed,
         unknown;
   } w;
-  for (cv::Mat1b* m : {&w.inside, &w.eroded, &w.grown_gap, &w.grown_out, &w.grown_reach,
-                       &w.band_in, &w.band_out, &w.feature, &w.closed, &w.unknown}) {
+  for (cv::Mat1b* m : {&w.inside, &w.eroded, &w.grown_gap, &w.grown_out, &w.grown_reach, &w.band_in,
+                       &w.band_out, &w.feature, &w.closed, &w.unknown}) {
     m->create(edges.size());
   }
   const int iso = cv::BORDER_CONSTANT | cv::BORDER_ISOLATED;
@@ -86,8 +99,8 @@ std::vector<Candidate> ContourFinder::Find(const cv::Mat1b& edges, const cv::Mat
               grown_out = w.grown_out(roi), grown_reach = w.grown_reach(roi),
               band_in = w.band_in(roi), band_out = w.band_out(roi);
     inside.setTo(0);
-    cv::drawContours(inside, contours, static_cast<int>(i), cv::Scalar(255), cv::FILLED,
-                     cv::LINE_8, cv::noArray(), 0, -roi.tl());
+    cv::drawContours(inside, contours, static_cast<int>(i), cv::Scalar(255), cv::FILLED, cv::LINE_8,
+                     cv::noArray(), 0, -roi.tl());
     cv::erode(inside, eroded, k3, {-1, -1}, p_.band_px, iso, 0);
     cv::dilate(inside, grown_gap, k3, {-1, -1}, p_.gap_px, iso, morph_border);
     cv::dilate(grown_gap, grown_out, k3, {-1, -1}, p_.band_px, iso, morph_border);
@@ -138,8 +151,8 @@ std::vector<Candidate> ContourFinder::Find(const cv::Mat1b& edges, const cv::Mat
       cand.occluded = static_cast<double>(n) / total_out;
     }
     const double step = cand.step();
-    const bool right_kind = view == ViewKind::kObjects ? step >= p_.min_step_m
-                                                       : step <= -p_.min_step_m;
+    const bool right_kind =
+        view == ViewKind::kObjects ? step >= p_.min_step_m : step <= -p_.min_step_m;
     if (right_kind && cand.n_in > 0 && cand.n_out > 0) {
       // Refine: threshold near the top of the part (objects) or of the plate (holes).
       const double margin = std::min(p_.refine_margin_m, 0.5 * std::abs(step));

@@ -28,8 +28,15 @@ EdgeDetector::Params EdgeDetector::Params::Read(const ParamSet& s) {
 EdgeDetector::Result EdgeDetector::Apply(
     const cv::Mat& depth_mm, const cv::Mat1b& keep_raw,
     const std::function<cv::Mat1b(const cv::Mat1w&)>& keep_of_filled) const {
-  KITTWIN_DEMAND(depth_mm.type() == CV_16UC1 && keep_raw.size() == depth_mm.size());
   Result r;
+  Apply(depth_mm, keep_raw, keep_of_filled, r);
+  return r;
+}
+
+void EdgeDetector::Apply(const cv::Mat& depth_mm, const cv::Mat1b& keep_raw,
+                         const std::function<cv::Mat1b(const cv::Mat1w&)>& keep_of_filled,
+                         Result& r) const {
+  KITTWIN_DEMAND(depth_mm.type() == CV_16UC1 && keep_raw.size() == depth_mm.size());
   // Fill no-data pixels with the largest (farthest) depth within fill_px.
   // The farthest depth is taken from a 3x3 median of the frame, not from the frame itself: the
   // sensor's flying pixels at depth steps (single pixels 30-90 mm beyond the far side, often
@@ -51,13 +58,12 @@ EdgeDetector::Result EdgeDetector::Apply(
     w.grown.copyTo(w.filled_raw, w.no_data);
     src = &w.filled_raw;
   }
-  cv::Mat1w d;
+  cv::Mat1w& d = r.depth_filled;
   if (p_.median_px > 1) {
     cv::medianBlur(*src, d, p_.median_px);
   } else {
-    d = src->clone();
+    src->copyTo(d);
   }
-  r.depth_filled = d;
   // Sobel in mm (16S: depths up to 32.7 m), Canny on the given derivatives. A step of h mm
   // gives a 3x3 Sobel response of 4h, hence the factor.
   d.convertTo(w.d16, CV_16S);
@@ -65,12 +71,12 @@ EdgeDetector::Result EdgeDetector::Apply(
   cv::Sobel(w.d16, w.dy, CV_16S, 0, 1, 3);
   cv::Canny(w.dx, w.dy, r.raw, 4.0 * p_.canny_low_mm, 4.0 * p_.canny_high_mm, true);
   if (p_.clean_kernel_px > 1 && p_.clean_iterations > 0) {
-    const cv::Mat k = cv::getStructuringElement(cv::MORPH_RECT,
-                                                {p_.clean_kernel_px, p_.clean_kernel_px});
+    const cv::Mat k =
+        cv::getStructuringElement(cv::MORPH_RECT, {p_.clean_kernel_px, p_.clean_kernel_px});
     cv::dilate(r.raw, w.closed, k, {-1, -1}, p_.clean_iterations);
     cv::erode(w.closed, r.cleaned, k, {-1, -1}, p_.clean_iterations);
   } else {
-    r.cleaned = r.raw.clone();
+    r.raw.copyTo(r.cleaned);
   }
   const cv::Mat1b keep = keep_of_filled ? keep_of_filled(r.depth_filled) : keep_raw;
   const cv::Mat* keep_grown = &keep;
@@ -81,7 +87,6 @@ EdgeDetector::Result EdgeDetector::Apply(
     keep_grown = &w.keep_grown;
   }
   cv::bitwise_and(r.cleaned, *keep_grown, r.kept);
-  return r;
 }
 
 }  // namespace kittwin::vision

@@ -16,13 +16,13 @@ namespace kittwin::vision {
 class EdgeDetector {
  public:
   struct Params {
-    double canny_low_mm = 4.0;    // hysteresis low threshold: depth step per pixel, mm
-    double canny_high_mm = 8.0;   // high threshold, mm
-    int median_px = 5;            // median filter aperture before the gradient: 1 (off), 3, 5
-    int fill_px = 6;              // no-data pixels take the farthest depth within this radius
-    int clean_kernel_px = 5;      // dilation-erosion kernel size (odd); 1 = no cleaning
+    double canny_low_mm = 4.0;   // hysteresis low threshold: depth step per pixel, mm
+    double canny_high_mm = 8.0;  // high threshold, mm
+    int median_px = 5;           // median filter aperture before the gradient: 1 (off), 3, 5
+    int fill_px = 6;             // no-data pixels take the farthest depth within this radius
+    int clean_kernel_px = 5;     // dilation-erosion kernel size (odd); 1 = no cleaning
     int clean_iterations = 1;
-    int keep_margin_px = 2;       // an edge within this many px of a kept point is kept
+    int keep_margin_px = 2;  // an edge within this many px of a kept point is kept
     /// Declared keys: canny_low_mm, canny_high_mm, median_px, fill_px,
     /// clean_kernel_px, clean_iterations, keep_margin_px.
     static Params Read(const ParamSet& p);
@@ -42,6 +42,10 @@ class EdgeDetector {
   /// or a dropout, whose pixels have no data, survives when its filled depth is in range).
   Result Apply(const cv::Mat& depth_mm, const cv::Mat1b& keep,
                const std::function<cv::Mat1b(const cv::Mat1w&)>& keep_of_filled = {}) const;
+  /// The same into `r`, reusing its buffers when they have the frame's size (the pipeline's
+  /// per-thread result: no fresh frame-sized allocation per frame).
+  void Apply(const cv::Mat& depth_mm, const cv::Mat1b& keep,
+             const std::function<cv::Mat1b(const cv::Mat1w&)>& keep_of_filled, Result& r) const;
   const Params& params() const { return p_; }
 
  private:

@@ -90,12 +90,21 @@ DetectionResult Pipeline::DetectViews(const PosedFrame& frame, const std::vector
   if (K.fx <= 0 || K.fy <= 0) throw InputError("vision: frame intrinsics fx, fy must be positive");
   const cv::Mat depth(K.height, K.width, CV_16UC1,
                       const_cast<uint16_t*>(frame.frame.depth_mm.data()));
+  // The stages' frame-sized images live in per-thread buffers reused frame after frame (nothing
+  // of a frame is carried to the next: every buffer is overwritten before it is read).
+  thread_local RangeFilter::Result rf;
+  thread_local EdgeDetector::Result ed;
+  thread_local cv::Mat1b keep_of_filled;
   const RangeFilter range(p_.range);
-  const RangeFilter::Result rf = range.Apply(depth, K);
+  range.Apply(depth, K, rf);
   const EdgeDetector edges(p_.edges);
-  const EdgeDetector::Result ed = edges.Apply(depth, rf.keep, [&](const cv::Mat1w& filled) {
-    return RangeFilter::InRange(filled, K, rf.near_mm, rf.far_mm);
-  });
+  edges.Apply(
+      depth, rf.keep,
+      [&](const cv::Mat1w& filled) {
+        RangeFilter::InRange(filled, K, rf.near_mm, rf.far_mm, keep_of_filled);
+        return keep_of_filled;
+      },
+      ed);
   const ContourFinder finder(p_.contours);
   const ContourAnalysis analysis(p_.analysis, Pca(p_.pca));
   DetectionResult out;

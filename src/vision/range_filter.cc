@@ -24,8 +24,8 @@ namespace {
 const cv::Mat1f& RangePerDepth(const CameraIntrinsics& K) {
   thread_local CameraIntrinsics cached{};
   thread_local cv::Mat1f factor;
-  if (factor.empty() || cached.width != K.width || cached.height != K.height ||
-      cached.fx != K.fx || cached.fy != K.fy || cached.cx != K.cx || cached.cy != K.cy) {
+  if (factor.empty() || cached.width != K.width || cached.height != K.height || cached.fx != K.fx ||
+      cached.fy != K.fy || cached.cx != K.cx || cached.cy != K.cy) {
     factor.create(K.height, K.width);
     for (int v = 0; v < K.height; ++v) {
       const double y = (v - K.cy) / K.fy;
@@ -50,23 +50,30 @@ const cv::Mat1f& RangeMm(const cv::Mat& depth_mm, const CameraIntrinsics& K) {
   return range;
 }
 
-cv::Mat1b Between(const cv::Mat1f& range, double near_mm, double far_mm) {
+void Between(const cv::Mat1f& range, double near_mm, double far_mm, cv::Mat1b& keep) {
   // No data has range 0: the lower bound is at least a micrometre.
-  cv::Mat1b keep;
   cv::inRange(range, std::max(near_mm, 1e-3), far_mm, keep);
-  return keep;
 }
 
 }  // namespace
 
 RangeFilter::Result RangeFilter::Apply(const cv::Mat& depth_mm, const CameraIntrinsics& K) const {
-  KITTWIN_DEMAND(depth_mm.type() == CV_16UC1);
   Result r;
+  Apply(depth_mm, K, r);
+  return r;
+}
+
+void RangeFilter::Apply(const cv::Mat& depth_mm, const CameraIntrinsics& K, Result& r) const {
+  KITTWIN_DEMAND(depth_mm.type() == CV_16UC1);
+  r.first_range_m = 0;
+  r.kept = 0;
+  r.near_mm = r.far_mm = 0;
   const int W = depth_mm.cols, H = depth_mm.rows;
   const cv::Mat1f& range = RangeMm(depth_mm, K);
-  // Histogram of ranges beyond the near cut in 1 mm bins.
+  // Histogram of ranges beyond the near cut in 1 mm bins (a per-thread buffer).
   constexpr int kBins = 20000;  // 20 m
-  std::vector<int> hist(kBins, 0);
+  thread_local std::vector<int> hist;
+  hist.assign(kBins, 0);
   const double near_mm = p_.near_cut_m * 1000.0;
   const float near_f = static_cast<float>(near_mm);
   for (int v = 0; v < H; ++v) {
@@ -84,21 +91,28 @@ RangeFilter::Result RangeFilter::Apply(const cv::Mat& depth_mm, const CameraIntr
     }
   }
   if (first_bin < 0) {
-    r.keep = cv::Mat1b::zeros(H, W);
-    return r;
+    r.keep.create(H, W);
+    r.keep.setTo(0);
+    return;
   }
   r.first_range_m = first_bin / 1000.0;
   r.near_mm = near_mm;
   r.far_mm = (r.first_range_m + p_.beyond_first_m) * 1000.0;
-  r.keep = Between(range, r.near_mm, r.far_mm);
+  Between(range, r.near_mm, r.far_mm, r.keep);
   r.kept = cv::countNonZero(r.keep);
-  return r;
 }
 
 cv::Mat1b RangeFilter::InRange(const cv::Mat& depth_mm, const CameraIntrinsics& K, double near_mm,
                                double far_mm) {
+  cv::Mat1b keep;
+  InRange(depth_mm, K, near_mm, far_mm, keep);
+  return keep;
+}
+
+void RangeFilter::InRange(const cv::Mat& depth_mm, const CameraIntrinsics& K, double near_mm,
+                          double far_mm, cv::Mat1b& keep) {
   KITTWIN_DEMAND(depth_mm.type() == CV_16UC1);
-  return Between(RangeMm(depth_mm, K), near_mm, far_mm);
+  Between(RangeMm(depth_mm, K), near_mm, far_mm, keep);
 }
 
 }  // namespace kittwin::vision
