@@ -3,6 +3,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "common/error.h"
+#include "vision/median5.h"
 
 namespace kittwin::vision {
 
@@ -59,7 +60,9 @@ void EdgeDetector::Apply(const cv::Mat& depth_mm, const cv::Mat1b& keep_raw,
     src = &w.filled_raw;
   }
   cv::Mat1w& d = r.depth_filled;
-  if (p_.median_px > 1) {
+  if (p_.median_px == 5) {
+    MedianBlur5(*src, d);  // = cv::medianBlur(*src, d, 5), in a fraction of its time
+  } else if (p_.median_px > 1) {
     cv::medianBlur(*src, d, p_.median_px);
   } else {
     src->copyTo(d);
