@@ -1,16 +1,16 @@
 #include "bench/sim_runner.h"
 
-#include "common/log.h"
-
 #include <chrono>
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 
 #include "bench/cell_from_scene.h"
 #include "bench/scoring.h"
 #include "common/error.h"
 #include "common/file_io.h"
+#include "common/log.h"
 #include "hw/sim/sim_camera.h"
 #include "hw/sim/sim_cell.h"
 #include "render/renderer.h"
@@ -197,19 +197,46 @@ class Scorer : public task::TaskObserver {
       if (pocket >= 0) {
         const Pose X_WPi = world_.TruePocketPose(pocket) * scene_.box.pockets[pocket].X_HP;
         const Eigen::Matrix3d R = world_.TruePartPose(part).linear();
-        const double need = std::remainder(std::atan2(X_WPi(1, 0), X_WPi(0, 0)) -
-                                               std::atan2(R(1, 0), R(0, 0)), 2 * M_PI);
-        KITTWIN_LOG(kDebug, "truth: " << scene_.parts[part].name << " needs a turn of "
-                                      << need * 180 / M_PI << " deg "
-                                      << (e == task::TaskEvent::kFinalGraspClosed ? "in the hand"
-                                                                                  : "on the table"));
+        const double need = std::remainder(
+            std::atan2(X_WPi(1, 0), X_WPi(0, 0)) - std::atan2(R(1, 0), R(0, 0)), 2 * M_PI);
+        KITTWIN_LOG(kDebug,
+                    "truth: " << scene_.parts[part].name << " needs a turn of " << need * 180 / M_PI
+                              << " deg "
+                              << (e == task::TaskEvent::kFinalGraspClosed ? "in the hand"
+                                                                          : "on the table"));
+      }
+    }
+    // How the part moved in the hand between the final grasp and the release: the slip that no
+    // look of the task can see.
+    const int tool = world_.FindLink("tool_point");
+    if (e == task::TaskEvent::kFinalGraspClosed && tool >= 0) {
+      X_TP_grasp_ = world_.LinkPose(tool).inverse() * world_.TruePartPose(part);
+    } else if (e == task::TaskEvent::kBeforeRelease && tool >= 0 && X_TP_grasp_) {
+      const Pose X_TP = world_.LinkPose(tool).inverse() * world_.TruePartPose(part);
+      const Eigen::Vector3d d = (X_TP.translation() - X_TP_grasp_->translation()) * 1e3;
+      const Eigen::Matrix3d R = X_TP_grasp_->linear().transpose() * X_TP.linear();
+      KITTWIN_LOG(kDebug, "truth: " << scene_.parts[part].name << " moved in the hand by ("
+                                    << d.transpose() << ") mm, turned "
+                                    << std::atan2(R(1, 0), R(0, 0)) * 180 / M_PI
+                                    << " deg about the tool axis, before the release");
+      X_TP_grasp_.reset();
+      // Where it hangs over its own pocket (the ideal seated pose's xy and yaw) before letting go.
+      if (const int pocket = scene::PocketOfPart(scene_, part); pocket >= 0) {
+        const Pose X_WPi = world_.TruePocketPose(pocket) * scene_.box.pockets[pocket].X_HP;
+        const Pose X_WP = world_.TruePartPose(part);
+        const Eigen::Vector2d off = (X_WP.translation() - X_WPi.translation()).head<2>() * 1e3;
+        const double turn = std::remainder(
+            std::atan2(X_WP(1, 0), X_WP(0, 0)) - std::atan2(X_WPi(1, 0), X_WPi(0, 0)), 2 * M_PI);
+        KITTWIN_LOG(kDebug, "truth: " << scene_.parts[part].name << " hangs off its pocket by ("
+                                      << off.transpose() << ") mm, turned " << turn * 180 / M_PI
+                                      << " deg, before the release");
       }
     }
     if (e == task::TaskEvent::kFinalGraspClosed || e == task::TaskEvent::kReleased) {
       KITTWIN_LOG(kDebug, "truth: " << scene_.parts[part].name << " at "
-                                   << world_.TruePartPose(part).translation().transpose()
-                                   << (e == task::TaskEvent::kReleased ? " when released"
-                                                                       : " when grasped"));
+                                    << world_.TruePartPose(part).translation().transpose()
+                                    << (e == task::TaskEvent::kReleased ? " when released"
+                                                                        : " when grasped"));
     }
     if (e == task::TaskEvent::kBeforeFirstGrasp) {
       prev_ = xy;
@@ -289,8 +316,10 @@ class Scorer : public task::TaskObserver {
   }
   void DrawOverviews() {
     if (picture_dir_.empty() || !parts_frame_ || !box_frame_) return;
-    const auto objects = pipeline_.Detect(*parts_frame_, vision::ViewKind::kObjects).Of(vision::ViewKind::kObjects);
-    const auto holes = pipeline_.Detect(*box_frame_, vision::ViewKind::kHoles, nullptr, 1000).Of(vision::ViewKind::kHoles);
+    const auto objects =
+        pipeline_.Detect(*parts_frame_, vision::ViewKind::kObjects).Of(vision::ViewKind::kObjects);
+    const auto holes = pipeline_.Detect(*box_frame_, vision::ViewKind::kHoles, nullptr, 1000)
+                           .Of(vision::ViewKind::kHoles);
     const auto m = pipeline_.Match(objects, holes, pipeline_.params().match_mode);
     Save(vision::DrawMatches(ColourBgr(parts_frame_->frame), objects, ColourBgr(box_frame_->frame),
                              holes, m, false),
@@ -299,6 +328,7 @@ class Scorer : public task::TaskObserver {
 
   const scene::Scene& scene_;
   physics::World& world_;
+  std::optional<Pose> X_TP_grasp_;  // the part in the tool frame at the final grasp
   AttemptSink& sink_;
   const vision::Pipeline& pipeline_;
   fs::path run_dir_, picture_dir_;

@@ -299,7 +299,13 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
     return Move::kOk;
   };
   Open();
-  while (a.grasps + 1 < final_at) {
+  // Every grasp is made from the same pose: the part settles where that grasp's closing puts
+  // it, and a release that no longer moves it (improved: less than regrasp_threshold_m since the
+  // previous look; paper: after one) shows where the final grasp from that pose will hold it.
+  // (Centring the next grasp on the part instead would start a new closing slip that no look
+  // measures.)
+  Eigen::Vector2d seen_xy = b->centroid_W;
+  while (true) {
     bool held = false;
     if (descend_and_close(last, &held) != Move::kOk) return;
     Open();
@@ -315,16 +321,20 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
       a.stage = "look_again";
       return;
     }
+    const Eigen::Vector2d moved = again->centroid_W - seen_xy;  // by this grasp and release
+    a.slip_measured_W = moved;
+    seen_xy = again->centroid_W;
     shift = again->centroid_W - grasp_xy;
-    a.slip_measured_W = shift;
     last = *again;
     top_z = again->top_z_W;
     support_z = again->top_z_W - again->step_m;
-    if (!p_.regrasp_until_settled || shift.norm() <= p_.regrasp_threshold_m) break;
-    // It moved: centre the next grasp on where it is now.
-    grasp_xy = again->centroid_W;
-    yaw_g = GraspYaw(perception_.PrincipalAngle(*again), p_.closing_axis, yaw_g);
-    shift.setZero();
+    KITTWIN_LOG(kDebug, "release moved object " << obj << " by " << moved.norm() * 1000
+                                                << " mm; it is " << shift.norm() * 1000
+                                                << " mm from the grasp centre");
+    if (!p_.regrasp_until_settled || moved.norm() <= p_.regrasp_threshold_m ||
+        a.grasps + 1 >= final_at) {
+      break;
+    }
   }
 
   // 3. The final grasp, from the same pose as the last one; the part's centroid is `shift` away
@@ -388,6 +398,7 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
         m != Move::kOk) {
       return m;
     }
+    if (observer_) observer_->OnEvent(TaskEvent::kBeforeRelease, a);
     Open();
     motion_.SetHeld(std::nullopt, Pose::Identity());
     if (observer_) observer_->OnEvent(TaskEvent::kReleased, a);

@@ -41,22 +41,22 @@ enum class AttemptStatus {
 const char* ToString(AttemptStatus status);
 
 struct AttemptReport {
-  int order = 0;                 // position in the random order
-  int object = -1;               // index into TaskReport::objects (the overview)
+  int order = 0;    // position in the random order
+  int object = -1;  // index into TaskReport::objects (the overview)
   Eigen::Vector2d object_centroid_W = Eigen::Vector2d::Zero();  // overview measurement
-  int hole = -1;                 // index into TaskReport::holes, -1 none
+  int hole = -1;  // index into TaskReport::holes, -1 none
   Eigen::Vector2d hole_centroid_W = Eigen::Vector2d::Zero();
   AttemptStatus status = AttemptStatus::kPlaced;
   PlanOutcome planner = PlanOutcome::kSolved;  // the failing plan's outcome, else kSolved
-  std::string stage;             // the step that ended it early, or "done"
+  std::string stage;                           // the step that ended it early, or "done"
   std::string message;
-  int plans = 0, replans = 0;    // plans made; extra ones after a failed plan or check
-  int grasps = 0;                // closings of the gripper on this object
-  int corrections = 0;           // closed-loop re-placements
+  int plans = 0, replans = 0;  // plans made; extra ones after a failed plan or check
+  int grasps = 0;              // closings of the gripper on this object
+  int corrections = 0;         // closed-loop re-placements
   std::optional<Eigen::Vector2d> slip_measured_W;  // centroid shift of the last release, W xy
-  double place_rotation_rad = 0;  // ICP rotation applied
+  double place_rotation_rad = 0;                   // ICP rotation applied
   Eigen::Vector2d place_target_W = Eigen::Vector2d::Zero();  // where the tool released
-  double t_start_s = 0, t_end_s = 0;  // clock time
+  double t_start_s = 0, t_end_s = 0;                         // clock time
 };
 
 struct TaskReport {
@@ -69,10 +69,11 @@ struct TaskReport {
 /// Moments the benchmark (or a viewer) may want to look at; the task does not depend on them.
 enum class TaskEvent {
   kOverviewsDone,
-  kBeforeFirstGrasp,   // above the object, before the fingers first touch it
-  kFirstReleaseDone,   // released after a grasp, arm back at the look pose
-  kFinalGraspClosed,   // holding the part for the transfer
-  kReleased,           // released over the hole
+  kBeforeFirstGrasp,  // above the object, before the fingers first touch it
+  kFirstReleaseDone,  // released after a grasp, arm back at the look pose
+  kFinalGraspClosed,  // holding the part for the transfer
+  kBeforeRelease,     // over the hole at the release height, still holding the part
+  kReleased,          // released over the hole
 };
 
 class TaskObserver {
@@ -126,8 +127,8 @@ class KittingTask {
   TaskReport report_;
   std::vector<bool> placed_;
   double reach_open_ = 0.0, reach_close_ = 0.0;  // fingers beyond the tool point (Motion)
-  int opening_ = 0;                               // finger position the hand opens to
-  int contact_position_ = -1;                     // where the last close stopped (counts)
+  int opening_ = 0;                              // finger position the hand opens to
+  int contact_position_ = -1;                    // where the last close stopped (counts)
   Rng planner_rng_{0};
 };
 

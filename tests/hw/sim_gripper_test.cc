@@ -173,6 +173,7 @@ GraspResult GraspAndCarry(const scene::Scene& s, int i) {
   const Pose X_WP0 = w.TruePartPose(i);
   g.Command(255, 128, 128);
   r.status = g.WaitForMotion(5.0);
+  rig.cell->clock().Sleep(0.3);
   if (getenv("KITTWIN_DEBUG_GRASP")) {
     const Pose X_T = rig.Tool();
     std::printf("debug: part at (%.4f %.4f %.4f), tool at (%.4f %.4f %.4f), reach %.4f\n",
@@ -187,7 +188,6 @@ GraspResult GraspAndCarry(const scene::Scene& s, int i) {
                     w.LinkTouches(l, i), w.LinkTouches(l, -2), w.LinkContactForce(l));
       }
   }
-  rig.cell->clock().Sleep(0.3);
   const Pose X_WP1 = w.TruePartPose(i);
   r.closure_mm = (X_WP1.translation() - X_WP0.translation()).norm() * 1e3;
   r.closure_deg = AngleBetween(X_WP0.linear(), X_WP1.linear()) * 180 / M_PI;
@@ -245,8 +245,8 @@ TEST(SimGripper, EveryPartIsStillHeldAfterTheCarryAt1MetrePerSecond) {
 }
 
 // KNOWN FAILING (disabled so that ctest stays meaningful; run with
-// --gtest_also_run_disabled_tests): with the distal pads near vertical no part drops, but the
-// short parts (No.2, No.5: 20 mm) and No.7 still turn 8-12 degrees in the hand during the carry.
+// --gtest_also_run_disabled_tests): with the worm-gear fingers every part slips less than 2 mm,
+// but No.2, No.4 and No.5 still turn 2.4-3.8 degrees in the hand during the carry.
 // See docs/architecture.md, "Physics and simulated hardware".
 TEST(SimGripper, DISABLED_EveryPartHoldsByFrictionWhenCarriedAt1MetrePerSecond) {
   const scene::Scene& s = S();

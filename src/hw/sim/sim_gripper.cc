@@ -46,7 +46,8 @@ void SimGripper::ResetTo(uint8_t p) {
     world_.ResetJointPosition(F.joint[2], fa[f]->distal);
   }
   for (int s = 0; s < 2; ++s)
-    if (scissor_[s] >= 0) world_.ResetJointPosition(scissor_[s], s == 0 ? gj.scissor_b : gj.scissor_c);
+    if (scissor_[s] >= 0)
+      world_.ResetJointPosition(scissor_[s], s == 0 ? gj.scissor_b : gj.scissor_c);
   position_ = p;
   active_ = true;
   go_ = true;
@@ -63,8 +64,10 @@ std::array<double, 3> SimGripper::Targets(const Finger& F) const {
   if (F.locked[0]) {
     const double extra = std::max(0.0, F.g - F.lock_g[0]);
     t[0] = F.lock_angle[0];
-    const robot::FingerAngles at_lock = robot::FingerAnglesAt(robot::EffectivePosition(F.lock_g[0], ToRobot(mode_)));
-    t[1] = std::clamp(at_lock.middle + kProximalRate * extra + (free.middle - at_lock.middle), r.middle_lo, r.middle_hi);
+    const robot::FingerAngles at_lock =
+        robot::FingerAnglesAt(robot::EffectivePosition(F.lock_g[0], ToRobot(mode_)));
+    t[1] = std::clamp(at_lock.middle + kProximalRate * extra + (free.middle - at_lock.middle),
+                      r.middle_lo, r.middle_hi);
     t[2] = at_lock.distal;  // the tip stops turning back once the base is held
   }
   if (F.locked[1]) {
@@ -100,7 +103,8 @@ void SimGripper::Servo(double /*t*/) {
         // Proximal and middle close positive; the distal may be driven either way.
         const double lag = k == 2 ? std::abs(targets[k] - q) : targets[k] - q;
         const bool touching = world_.LinkTouches(F.link[k], -2);
-        const bool stalled = std::abs(world_.JointVelocity(F.joint[k])) < options_.stall_speed_rad_s;
+        const bool stalled =
+            std::abs(world_.JointVelocity(F.joint[k])) < options_.stall_speed_rad_s;
         if ((touching && lag > options_.contact_lag_rad) ||
             (stalled && lag > options_.block_lag_rad)) {
           F.locked[k] = true;
@@ -128,14 +132,16 @@ void SimGripper::Servo(double /*t*/) {
     }
     const auto targets = Targets(F);
     const bool squeeze_all = options_.squeeze_whole_finger && F.dt == 2;
-    // The drive is a worm gear: a finger stopped by contact cannot be pushed open. Its joints'
-    // lower limits ratchet up to where they are; opening releases them.
+    // The drive is a worm gear: a finger stopped by contact cannot be pushed open. When it
+    // stops, each joint's lower limit is set where the joint is (once: a limit that followed the
+    // squeezing phalanges inward would tighten the grasp step by step); opening releases them.
     for (int k = 0; k < 3; ++k) {
       if (options_.non_backdrivable && F.dt == 2) {
-        const double q = world_.JointPosition(F.joint[k]);
-        F.ratchet[k] = F.ratchet_on[k] ? std::max(F.ratchet[k], q) : q;
-        F.ratchet_on[k] = true;
-        world_.SetJointLimits(F.joint[k], F.ratchet[k], 1e9);
+        if (!F.ratchet_on[k]) {
+          F.ratchet[k] = world_.JointPosition(F.joint[k]);
+          F.ratchet_on[k] = true;
+          world_.SetJointLimits(F.joint[k], F.ratchet[k], 1e9);
+        }
       } else if (F.ratchet_on[k]) {
         F.ratchet_on[k] = false;
         world_.SetJointLimits(F.joint[k], 1.0, 0.0);
@@ -147,7 +153,7 @@ void SimGripper::Servo(double /*t*/) {
         world_.SetJointMotor(F.joint[k], 0.0, 0.5, 0.0, 1.0, force_n * options_.lever_m[k]);
       } else {
         world_.SetJointMotor(F.joint[k], targets[k], 0.0, options_.kp, 1.0,
-                            force_n * options_.lever_m[k]);
+                             force_n * options_.lever_m[k]);
       }
     }
   }
@@ -178,7 +184,8 @@ void SimGripper::DoCommand(uint8_t position, uint8_t speed, uint8_t force) {
   force_ = force;
   go_ = true;
   for (Finger& F : fingers_)
-    if (std::abs(F.g - position) > 1e-9 && !(position > F.g && (F.locked[2] || (F.locked[0] && F.locked[1]))))
+    if (std::abs(F.g - position) > 1e-9 &&
+        !(position > F.g && (F.locked[2] || (F.locked[0] && F.locked[1]))))
       F.dt = 0;
 }
 

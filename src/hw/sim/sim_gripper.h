@@ -15,24 +15,26 @@
 namespace kittwin::hw::sim {
 
 struct SimGripperOptions {
-  double kp = 0.3;                 // finger position servo, fraction of error per step
+  double kp = 0.3;  // finger position servo, fraction of error per step
   // Joint torque = grip force x lever: the distance from each joint to the fingertip pad
   // (proximal, middle, distal), so that every joint can carry the commanded fingertip force.
   std::array<double, 3> lever_m{0.10, 0.065, 0.03};
-  double min_force_n = 15.0;       // force 0 (data sheet 15-60 N)
-  double max_force_n = 60.0;       // force 255
-  double min_speed_m_s = 0.022;    // speed 0 (data sheet 22-110 mm/s)
-  double max_speed_m_s = 0.110;    // speed 255
-  double finger_stroke_m = 0.0775; // fingertip travel of a finger from 0 to 255 (155 mm / 2)
-  double block_lag_rad = 0.08;     // a phalanx lagging its target this much, stalled, is blocked
+  double min_force_n = 15.0;        // force 0 (data sheet 15-60 N)
+  double max_force_n = 60.0;        // force 255
+  double min_speed_m_s = 0.022;     // speed 0 (data sheet 22-110 mm/s)
+  double max_speed_m_s = 0.110;     // speed 255
+  double finger_stroke_m = 0.0775;  // fingertip travel of a finger from 0 to 255 (155 mm / 2)
+  double block_lag_rad = 0.08;      // a phalanx lagging its target this much, stalled, is blocked
   double stall_speed_rad_s = 0.05;
-  double contact_lag_rad = 0.01;   // ... or this much while touching something
+  double contact_lag_rad = 0.01;  // ... or this much while touching something
   double activation_s = 1.0;
   /// Once a finger is stopped by contact its actuator keeps driving every phalanx with the
   /// grip torque (the linkage pushes the whole finger), not only the stopped one.
   bool squeeze_whole_finger = false;
-  /// A finger stopped by contact cannot be pushed open (the real drive is a worm gear).
-  bool non_backdrivable = false;
+  /// A finger stopped by contact cannot be pushed open (the real drive is a worm gear): its
+  /// joints cannot open beyond where they were when it stopped. Off, finger A (alone against B
+  /// and C) gave way and small parts slid 8-10 mm in the hand during a carry.
+  bool non_backdrivable = true;
 };
 
 class SimGripper : public Gripper {
@@ -63,7 +65,7 @@ class SimGripper : public Gripper {
     std::array<double, 3> lock_g{};  // actuator position at which each phalanx stopped
     std::array<double, 3> ratchet{};
     std::array<bool, 3> ratchet_on{};
-    uint8_t dt = 3;              // gDT: 0 moving, 2 contact closing, 1 contact opening, 3 at target
+    uint8_t dt = 3;  // gDT: 0 moving, 2 contact closing, 1 contact opening, 3 at target
   };
   void Servo(double t);
   std::array<double, 3> Targets(const Finger& f) const;
