@@ -1,8 +1,9 @@
 #include "vision/icp.h"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
-#include <Eigen/Cholesky>
+#include <cstring>
 #include <limits>
 #include <opencv2/imgproc.hpp>
 
@@ -24,13 +25,25 @@ Eigen::Vector2d Mean(const std::vector<Eigen::Vector2d>& pts) {
   return pts.empty() ? m : Eigen::Vector2d(m / static_cast<double>(pts.size()));
 }
 
+// A rows x cols image of `type` in per-thread storage `slot` that only grows: grids of every
+// size reuse one allocation (a fresh grid of a few hundred kB is page-faulted afresh per call).
+// Valid until the next call with the same slot in this thread.
+cv::Mat ScratchImage(int slot, int rows, int cols, int type) {
+  thread_local std::vector<cv::Mat> storage;
+  if (static_cast<int>(storage.size()) <= slot) storage.resize(slot + 1);
+  const size_t bytes = static_cast<size_t>(rows) * cols * CV_ELEM_SIZE(type);
+  cv::Mat& s = storage[slot];
+  if (s.total() < bytes) s.create(1, static_cast<int>(bytes + bytes / 4 + 64), CV_8U);
+  return cv::Mat(rows, cols, type, s.data);
+}
+enum Slot { kGridSrc, kGridDist, kGridLabels, kGrowInside, kGrowGrown, kGrowAlongX };
+
 // Nearest target point by lookup: a distance transform with labels over a fine grid gives the
 // nearest target sample of every cell (stored per cell), then the exact nearest point is found
 // on the outline's six segments around that sample (target = a closed resampled outline).
 class NearestGrid {
  public:
-  NearestGrid(const std::vector<Eigen::Vector2d>& target, double cell)
-      : inv_cell_(1.0 / cell) {
+  NearestGrid(const std::vector<Eigen::Vector2d>& target, double cell) : inv_cell_(1.0 / cell) {
     Eigen::Vector2d lo = target[0], hi = target[0];
     for (const auto& p : target) {
       lo = lo.cwiseMin(p);
@@ -40,14 +53,18 @@ class NearestGrid {
     origin_ = lo - Eigen::Vector2d::Constant(margin);
     cols_ = static_cast<int>((hi.x() - lo.x() + 2 * margin) / cell) + 1;
     rows_ = static_cast<int>((hi.y() - lo.y() + 2 * margin) / cell) + 1;
-    cv::Mat1b src(rows_, cols_, uint8_t{255});
-    std::vector<int> pixel_index(static_cast<size_t>(rows_) * cols_, -1);
+    // Grids and per-cell tables in per-thread storage (one NearestGrid at a time per thread).
+    cv::Mat1b src = ScratchImage(kGridSrc, rows_, cols_, CV_8U);
+    src.setTo(255);
+    thread_local std::vector<int> pixel_index, index;
+    pixel_index.assign(static_cast<size_t>(rows_) * cols_, -1);
     for (size_t i = 0; i < target.size(); ++i) {
       const int c = Cell(target[i]);
       src(c / cols_, c % cols_) = 0;
       pixel_index[c] = static_cast<int>(i);
     }
-    cv::Mat dist, labels;
+    cv::Mat dist = ScratchImage(kGridDist, rows_, cols_, CV_32F),
+            labels = ScratchImage(kGridLabels, rows_, cols_, CV_32S);
     cv::distanceTransform(src, dist, labels, cv::DIST_L2, cv::DIST_MASK_5, cv::DIST_LABEL_PIXEL);
     // Label -> target index: labels number the zero pixels in scan order.
     std::vector<int> label_to_index(static_cast<size_t>(target.size()) + 2, 0);
@@ -61,12 +78,13 @@ class NearestGrid {
         }
       }
     }
-    index_.resize(static_cast<size_t>(rows_) * cols_);
+    index.resize(static_cast<size_t>(rows_) * cols_);
+    index_ = index.data();
     for (int y = 0; y < rows_; ++y) {
       const int* l = labels.ptr<int>(y);
       for (int x = 0; x < cols_; ++x) {
         const int label = l[x];
-        index_[static_cast<size_t>(y) * cols_ + x] =
+        index[static_cast<size_t>(y) * cols_ + x] =
             (label >= 0 && label < static_cast<int>(label_to_index.size()))
                 ? std::max(0, label_to_index[label])
                 : 0;
@@ -121,14 +139,16 @@ class NearestGrid {
   // Row-major cell of a point, clamped to the grid (x + 0.5 truncated: round to nearest for the
   // non-negative coordinates; negative ones clamp to 0 either way).
   int Cell(const Eigen::Vector2d& p) const {
-    const int x = std::clamp(static_cast<int>((p.x() - origin_.x()) * inv_cell_ + 0.5), 0, cols_ - 1);
-    const int y = std::clamp(static_cast<int>((p.y() - origin_.y()) * inv_cell_ + 0.5), 0, rows_ - 1);
+    const int x =
+        std::clamp(static_cast<int>((p.x() - origin_.x()) * inv_cell_ + 0.5), 0, cols_ - 1);
+    const int y =
+        std::clamp(static_cast<int>((p.y() - origin_.y()) * inv_cell_ + 0.5), 0, rows_ - 1);
     return y * cols_ + x;
   }
   double inv_cell_;
   Eigen::Vector2d origin_;
   int cols_ = 0, rows_ = 0;
-  std::vector<int> index_;
+  const int* index_ = nullptr;  // per cell: the nearest target sample (per-thread storage)
   std::vector<Seg> segs_;
   std::vector<Eigen::Vector2d> samples_;
 };
@@ -276,18 +296,45 @@ std::vector<Eigen::Vector2d> GrowOutline(const std::vector<Eigen::Vector2d>& pol
   for (const auto& p : poly) {
     px.emplace_back(cvRound((p.x() - origin.x()) / cell), cvRound((p.y() - origin.y()) / cell));
   }
-  cv::Mat1b inside(rows, cols, uint8_t{0});
+  cv::Mat1b inside = ScratchImage(kGrowInside, rows, cols, CV_8U);
+  inside.setTo(0);
   cv::fillPoly(inside, std::vector<std::vector<cv::Point>>{px}, cv::Scalar(255));
   // Cells within delta of the polygon's cells: a dilation by the disc of that radius (the same
-  // set as thresholding the exact distance transform, at a fraction of its cost).
+  // set as thresholding the exact distance transform, at a fraction of its cost). The disc is
+  // taken row by row: its row i spans |j| <= w_i, so the dilation is the OR over i of the image
+  // dilated along x by w_i and shifted by i rows (zero outside, as BORDER_CONSTANT 0): the same
+  // set as cv::dilate with the disc kernel (golden-checked), in a few byte-wise ORs per row.
   const double r = delta / cell;
   const int R = static_cast<int>(std::floor(r));
-  cv::Mat1b disc(2 * R + 1, 2 * R + 1, uint8_t{0});
+  std::vector<int> half(2 * R + 1, -1);  // w_i of row i + R (-1: empty row)
   for (int i = -R; i <= R; ++i)
-    for (int j = -R; j <= R; ++j)
-      if (i * i + j * j <= r * r) disc(i + R, j + R) = 1;
-  cv::Mat1b grown;
-  cv::dilate(inside, grown, disc, {-1, -1}, 1, cv::BORDER_CONSTANT, 0);
+    for (int j = 0; j <= R; ++j)
+      if (i * i + j * j <= r * r) half[i + R] = j;
+  // along_x[w] = the image dilated along x by w: along_x[w] = along_x[w-1] and its neighbours.
+  std::vector<cv::Mat1b> along_x(R + 1);
+  along_x[0] = inside;
+  for (int w = 1; w <= R; ++w) {
+    along_x[w] = ScratchImage(kGrowAlongX + w, rows, cols, CV_8U);
+    for (int y = 0; y < rows; ++y) {
+      const uint8_t* a = along_x[w - 1].ptr<uint8_t>(y);
+      uint8_t* b = along_x[w].ptr<uint8_t>(y);
+      b[0] = a[0] | (cols > 1 ? a[1] : 0);
+      for (int x = 1; x + 1 < cols; ++x) b[x] = a[x - 1] | a[x] | a[x + 1];
+      if (cols > 1) b[cols - 1] = a[cols - 2] | a[cols - 1];
+    }
+  }
+  // grown(y) = OR over the disc's rows i of along_x[w_i](y + i) (rows outside count as 0).
+  cv::Mat1b grown = ScratchImage(kGrowGrown, rows, cols, CV_8U);
+  for (int y = 0; y < rows; ++y) {
+    uint8_t* g = grown.ptr<uint8_t>(y);
+    std::memset(g, 0, cols);
+    for (int i = -R; i <= R; ++i) {
+      const int w = half[i + R];
+      if (w < 0 || y + i < 0 || y + i >= rows) continue;
+      const uint8_t* h = along_x[w].ptr<uint8_t>(y + i);
+      for (int x = 0; x < cols; ++x) g[x] |= h[x];
+    }
+  }
   std::vector<std::vector<cv::Point>> contours;
   cv::findContours(grown, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
   size_t best = 0;
@@ -329,8 +376,8 @@ IcpResult Icp::Align(const std::vector<Eigen::Vector2d>& object_W,
     res.rms_m = std::numeric_limits<double>::infinity();
     return res;
   }
-  auto src = ResampleClosed(
-      mode == IcpMode::kRobust ? GrowOutline(object_W, p_.grow_m) : object_W, p_.sample_step_m);
+  auto src = ResampleClosed(mode == IcpMode::kRobust ? GrowOutline(object_W, p_.grow_m) : object_W,
+                            p_.sample_step_m);
   auto tgt = ResampleClosed(hole_W, p_.sample_step_m);
   const Eigen::Vector2d cs = Mean(src), ct = Mean(tgt);
   for (auto& p : src) p -= cs;

@@ -1,5 +1,6 @@
 #include "vision/matcher.h"
 
+#include <cfloat>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
@@ -25,6 +26,47 @@ std::vector<cv::Point2f> Millimetres(const Detection& d, double grow_m) {
 }
 
 }  // namespace
+
+std::array<double, 7> ContourHu(const std::vector<cv::Point2f>& contour) {
+  std::array<double, 7> hu{};
+  cv::HuMoments(cv::moments(contour), hu.data());
+  return hu;
+}
+
+double HuDistance(const std::array<double, 7>& ma, const std::array<double, 7>& mb, int method) {
+  // OpenCV 4's cv::matchShapes after its two HuMoments calls, term by term.
+  KITTWIN_DEMAND(method >= 1 && method <= 3);
+  const double eps = 1.e-5;
+  double result = 0;
+  bool anyA = false, anyB = false;
+  for (int i = 0; i < 7; i++) {
+    double ama = std::fabs(ma[i]);
+    double amb = std::fabs(mb[i]);
+    if (ama > 0) anyA = true;
+    if (amb > 0) anyB = true;
+    const int sma = ma[i] > 0 ? 1 : (ma[i] < 0 ? -1 : 0);
+    const int smb = mb[i] > 0 ? 1 : (mb[i] < 0 ? -1 : 0);
+    if (ama > eps && amb > eps) {
+      if (method == 1) {
+        ama = 1. / (sma * std::log10(ama));
+        amb = 1. / (smb * std::log10(amb));
+        result += std::fabs(-ama + amb);
+      } else if (method == 2) {
+        ama = sma * std::log10(ama);
+        amb = smb * std::log10(amb);
+        result += std::fabs(-ama + amb);
+      } else {
+        ama = sma * std::log10(ama);
+        amb = smb * std::log10(amb);
+        const double mmm = std::fabs((ama - amb) / ama);
+        if (result < mmm) result = mmm;
+      }
+    }
+  }
+  // Exactly one contour with all moments zero: a false 0, OpenCV returns DBL_MAX.
+  if (anyA != anyB) result = DBL_MAX;
+  return result;
+}
 
 const char* ToString(MatchMode mode) { return mode == MatchMode::kPaper ? "paper" : "global"; }
 
@@ -56,21 +98,26 @@ MatchResult Matcher::Match(const std::vector<Detection>& objects,
   const double grow = p_.grow_objects ? p_.expected_gap_m : 0.0;
   for (int i = 0; i < n; ++i) om[i] = Millimetres(objects[i], grow);
   for (int j = 0; j < m; ++j) hm[j] = Millimetres(holes[j], 0.0);
+  // Hu moments once per outline (cv::matchShapes would compute both for every pair).
+  std::vector<std::array<double, 7>> ohu(n), hhu(m);
+  for (int i = 0; i < n; ++i)
+    if (om[i].size() >= 3) ohu[i] = ContourHu(om[i]);
+  for (int j = 0; j < m; ++j)
+    if (hm[j].size() >= 3) hhu[j] = ContourHu(hm[j]);
   Eigen::MatrixXd hu(n, m), cost(n, m);
   std::vector<std::vector<bool>> ok(n, std::vector<bool>(m, false));
   for (int i = 0; i < n; ++i) {
     const Detection& o = objects[i];
     // Expected hole area: the object's outline grown by the gap (Steiner's formula).
     const double g = p_.expected_gap_m;
-    const double expected = o.area_m2 > 0
-                                ? (o.area_m2 + o.perimeter_m * g + M_PI * g * g) / o.area_m2
-                                : 1.0;
+    const double expected =
+        o.area_m2 > 0 ? (o.area_m2 + o.perimeter_m * g + M_PI * g * g) / o.area_m2 : 1.0;
     for (int j = 0; j < m; ++j) {
       PairCost pc;
       pc.object = o.id;
       pc.hole = holes[j].id;
       pc.hu_distance = (om[i].size() >= 3 && hm[j].size() >= 3)
-                           ? cv::matchShapes(om[i], hm[j], p_.hu_method, 0.0)
+                           ? HuDistance(ohu[i], hhu[j], p_.hu_method)
                            : kForbidden;
       if (!std::isfinite(pc.hu_distance)) pc.hu_distance = kForbidden;
       pc.area_ratio = o.area_m2 > 0 ? holes[j].area_m2 / o.area_m2 : 0;

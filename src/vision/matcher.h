@@ -10,6 +10,8 @@
 //           expected ratio is that of the object's outline grown by expected_gap_m.
 #pragma once
 
+#include <array>
+#include <opencv2/core/types.hpp>
 #include <vector>
 
 #include "common/params.h"
@@ -28,10 +30,10 @@ class Matcher {
     int hu_method = 1;            // cv::ShapeMatchModes: 1 = I1, 2 = I2, 3 = I3
     double area_ratio_min = 0.9;  // hole area / object area
     double area_ratio_max = 1.8;
-    double area_weight = 0.0;     // weight of the area term (0: on the rendered paper cell it
-                                  // cost more matches than it saved)
+    double area_weight = 0.0;         // weight of the area term (0: on the rendered paper cell it
+                                      // cost more matches than it saved)
     double expected_gap_m = 0.00225;  // clearance per side the box gives (cell description)
-    bool grow_objects = true;  // compare the hole with the object's outline grown by the gap
+    bool grow_objects = true;         // compare the hole with the object's outline grown by the gap
     /// Declared keys: hu_method, area_ratio_min, area_ratio_max, area_weight, expected_gap_m,
     /// grow_objects.
     static Params Read(const ParamSet& p);
@@ -46,5 +48,12 @@ class Matcher {
  private:
   Params p_;
 };
+
+/// Hu moments of a contour (cv::HuMoments(cv::moments(contour))).
+std::array<double, 7> ContourHu(const std::vector<cv::Point2f>& contour);
+
+/// cv::matchShapes(a, b, method) from the two contours' Hu moments: the same formula on the same
+/// values, so the same distance, with each contour's moments computed once instead of per pair.
+double HuDistance(const std::array<double, 7>& a, const std::array<double, 7>& b, int method);
 
 }  // namespace kittwin::vision

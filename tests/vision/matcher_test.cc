@@ -1,13 +1,15 @@
 // Matcher: parts find their own (slightly larger) pockets by Hu distance + area filter; the
 // global mode's one-to-one assignment fixes a case the paper's greedy choice gets wrong; every
-// pair's cost is reported.
+// pair's cost is reported. HuDistance on precomputed moments equals cv::matchShapes.
 #include "vision/matcher.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 
 #include "common/error.h"
+#include "common/rng.h"
 #include "synthetic_scene.h"
 #include "vision/contour_analysis.h"
 
@@ -29,7 +31,8 @@ Detection FromRing(int id, ViewKind view, const testing::Ring& r) {
 
 testing::Ring Regular(int n, double r) {
   testing::Ring out;
-  for (int i = 0; i < n; ++i) out.emplace_back(r * std::cos(2 * M_PI * i / n), r * std::sin(2 * M_PI * i / n));
+  for (int i = 0; i < n; ++i)
+    out.emplace_back(r * std::cos(2 * M_PI * i / n), r * std::sin(2 * M_PI * i / n));
   return out;
 }
 
@@ -43,9 +46,9 @@ TEST(MatcherTest, PartsFindTheirPockets) {
   // Pockets in another order, rotated, grown by the gap.
   for (size_t k = 0; k < parts.size(); ++k) {
     const size_t i = (k * 3 + 2) % parts.size();
-    holes.push_back(FromRing(static_cast<int>(10 + i), ViewKind::kHoles,
-                             testing::Transform(testing::Offset(parts[i].outline, 0.00225),
-                                                0.1 * k, 0.5, -0.7 * k)));
+    holes.push_back(FromRing(
+        static_cast<int>(10 + i), ViewKind::kHoles,
+        testing::Transform(testing::Offset(parts[i].outline, 0.00225), 0.1 * k, 0.5, -0.7 * k)));
   }
   for (MatchMode mode : {MatchMode::kPaper, MatchMode::kGlobal}) {
     const auto r = Matcher().Match(objects, holes, mode);
@@ -57,9 +60,8 @@ TEST(MatcherTest, PartsFindTheirPockets) {
 
 TEST(MatcherTest, AreaFilterSeparatesSimilarShapesOfDifferentSize) {
   // Hu moments are scale invariant: without the area filter a small square matches a big pocket.
-  const std::vector<Detection> objects{
-      FromRing(0, ViewKind::kObjects, Regular(4, 0.03)),
-      FromRing(1, ViewKind::kObjects, Regular(4, 0.05))};
+  const std::vector<Detection> objects{FromRing(0, ViewKind::kObjects, Regular(4, 0.03)),
+                                       FromRing(1, ViewKind::kObjects, Regular(4, 0.05))};
   const std::vector<Detection> holes{FromRing(2, ViewKind::kHoles, Regular(4, 0.0535)),
                                      FromRing(3, ViewKind::kHoles, Regular(4, 0.0335))};
   const auto r = Matcher().Match(objects, holes, MatchMode::kPaper);
@@ -73,7 +75,8 @@ TEST(MatcherTest, GlobalBeatsGreedy) {
   // A pentagon and a hexagon of the same area: their Hu distance is tiny, so the greedy choice
   // of the first object can take the other's pocket; the global assignment (with the area term)
   // gets both right.
-  const double rp = 0.04, rh = rp * std::sqrt((5 * std::sin(2 * M_PI / 5)) / (6 * std::sin(M_PI / 3)));
+  const double rp = 0.04,
+               rh = rp * std::sqrt((5 * std::sin(2 * M_PI / 5)) / (6 * std::sin(M_PI / 3)));
   const std::vector<Detection> objects{FromRing(0, ViewKind::kObjects, Regular(6, rh)),
                                        FromRing(1, ViewKind::kObjects, Regular(5, rp * 0.94))};
   const std::vector<Detection> holes{
@@ -105,6 +108,37 @@ TEST(MatcherTest, ModesAndParams) {
   s.Set("area_ratio_min", "1.5");
   s.Set("area_ratio_max", "1.2");
   EXPECT_THROW(Matcher::Params::Read(s), InputError);
+}
+
+TEST(MatcherTest, HuDistanceEqualsMatchShapes) {
+  Rng rng(11);
+  std::vector<std::vector<cv::Point2f>> shapes;
+  for (int k = 0; k < 24; ++k) {  // random star polygons in mm, 3 to 400 points
+    const int n = static_cast<int>(rng.UniformInt(3, 400));
+    std::vector<cv::Point2f> c;
+    for (int i = 0; i < n; ++i) {
+      const double a = 2 * M_PI * i / n, r = rng.Uniform(5.0, 60.0);
+      c.emplace_back(static_cast<float>(r * std::cos(a) + 300),
+                     static_cast<float>(r * std::sin(a)));
+    }
+    shapes.push_back(c);
+  }
+  shapes.push_back({{0, 0}, {10, 0}, {20, 0}});            // collinear: all moments zero
+  shapes.push_back({{0, 0}, {40, 0}, {40, 40}, {0, 40}});  // a square
+  shapes.push_back({{0, 0}, {40, 0}, {40, 40.0001f}, {0, 40}});
+  for (int method = 1; method <= 3; ++method) {
+    for (const auto& a : shapes) {
+      for (const auto& b : shapes) {
+        const double expected = cv::matchShapes(a, b, method, 0.0);
+        const double got = HuDistance(ContourHu(a), ContourHu(b), method);
+        if (std::isnan(expected)) {
+          EXPECT_TRUE(std::isnan(got));
+        } else {
+          EXPECT_EQ(got, expected) << "method " << method;
+        }
+      }
+    }
+  }
 }
 
 }  // namespace
