@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <opencv2/core.hpp>
 #include <vector>
 
@@ -44,15 +45,38 @@ const cv::Mat1f& RangePerDepth(const CameraIntrinsics& K) {
 // In a per-thread buffer, valid until the next call.
 const cv::Mat1f& RangeMm(const cv::Mat& depth_mm, const CameraIntrinsics& K) {
   KITTWIN_DEMAND(depth_mm.rows == K.height && depth_mm.cols == K.width);
+  KITTWIN_DEMAND(depth_mm.type() == CV_16UC1);
   thread_local cv::Mat1f range;
-  depth_mm.convertTo(range, CV_32F);
-  cv::multiply(range, RangePerDepth(K), range);
+  range.create(depth_mm.size());
+  const cv::Mat1f& factor = RangePerDepth(K);
+  // float(depth) * factor in one pass: what convertTo(CV_32F) then cv::multiply compute (the
+  // conversion of a 16-bit integer is exact, then one float product per pixel).
+  for (int v = 0; v < depth_mm.rows; ++v) {
+    const uint16_t* d = depth_mm.ptr<uint16_t>(v);
+    const float* f = factor.ptr<float>(v);
+    float* r = range.ptr<float>(v);
+    for (int u = 0; u < depth_mm.cols; ++u) r[u] = static_cast<float>(d[u]) * f[u];
+  }
   return range;
 }
 
-void Between(const cv::Mat1f& range, double near_mm, double far_mm, cv::Mat1b& keep) {
+// 255 where range lies in [near_mm, far_mm], as cv::inRange(range, near, far) computes it for a
+// float image (both bounds rounded to float, inclusive; RangeFilterTest.BetweenEqualsInRange);
+// returns the number of such pixels.
+int Between(const cv::Mat1f& range, double near_mm, double far_mm, cv::Mat1b& keep) {
   // No data has range 0: the lower bound is at least a micrometre.
-  cv::inRange(range, std::max(near_mm, 1e-3), far_mm, keep);
+  const float lo = static_cast<float>(std::max(near_mm, 1e-3)), hi = static_cast<float>(far_mm);
+  keep.create(range.size());
+  const int W = range.cols;  // (a local bound: the byte stores could alias range.cols)
+  for (int v = 0; v < range.rows; ++v) {
+    const float* r = range.ptr<float>(v);
+    uint8_t* k = keep.ptr<uint8_t>(v);
+    for (int u = 0; u < W; ++u) {
+      k[u] = static_cast<uint8_t>(-static_cast<int>((r[u] >= lo) & (r[u] <= hi)));
+    }
+  }
+  const int count = cv::countNonZero(keep);
+  return count;
 }
 
 }  // namespace
@@ -70,26 +94,43 @@ void RangeFilter::Apply(const cv::Mat& depth_mm, const CameraIntrinsics& K, Resu
   r.near_mm = r.far_mm = 0;
   const int W = depth_mm.cols, H = depth_mm.rows;
   const cv::Mat1f& range = RangeMm(depth_mm, K);
-  // Histogram of ranges beyond the near cut in 1 mm bins (a per-thread buffer).
+  // The first object: the 1 mm bin (range truncated to whole mm, at most kBins - 1) where the
+  // count of pixels beyond the near cut, nearest first, reaches first_object_pixels, i.e. the
+  // bin of the first_object_pixels-th smallest such range (truncation is monotone). Kept in a
+  // max-heap of that many ranges: a pixel is looked at only when nearer than the heap's top.
   constexpr int kBins = 20000;  // 20 m
-  thread_local std::vector<int> hist;
-  hist.assign(kBins, 0);
   const double near_mm = p_.near_cut_m * 1000.0;
   const float near_f = static_cast<float>(near_mm);
+  const size_t n_first = static_cast<size_t>(p_.first_object_pixels);
+  thread_local std::vector<float> heap;
+  heap.clear();
+  float top = std::numeric_limits<float>::infinity();  // the heap's largest once it is full
+  auto candidate = [&](float x) { return x < top && x > 0 && x >= near_f; };
   for (int v = 0; v < H; ++v) {
     const float* rr = range.ptr<float>(v);
     for (int u = 0; u < W; ++u) {
-      if (rr[u] > 0 && rr[u] >= near_f) ++hist[std::min(kBins - 1, static_cast<int>(rr[u]))];
+      if (u % 16 == 0 && u + 16 <= W) {  // skip a block of 16 without a candidate (vectorised)
+        int any = 0;
+        for (int j = 0; j < 16; ++j) any |= candidate(rr[u + j]);
+        if (!any) {
+          u += 15;
+          continue;
+        }
+      }
+      const float x = rr[u];
+      if (!candidate(x)) continue;
+      if (heap.size() == n_first) {
+        std::pop_heap(heap.begin(), heap.end());
+        heap.back() = x;
+      } else {
+        heap.push_back(x);
+      }
+      std::push_heap(heap.begin(), heap.end());
+      if (heap.size() == n_first) top = heap.front();
     }
   }
-  int acc = 0, first_bin = -1;
-  for (int i = 0; i < kBins; ++i) {
-    acc += hist[i];
-    if (acc >= p_.first_object_pixels) {
-      first_bin = i;
-      break;
-    }
-  }
+  const int first_bin =
+      heap.size() == n_first ? std::min(kBins - 1, static_cast<int>(heap.front())) : -1;
   if (first_bin < 0) {
     r.keep.create(H, W);
     r.keep.setTo(0);
@@ -98,8 +139,7 @@ void RangeFilter::Apply(const cv::Mat& depth_mm, const CameraIntrinsics& K, Resu
   r.first_range_m = first_bin / 1000.0;
   r.near_mm = near_mm;
   r.far_mm = (r.first_range_m + p_.beyond_first_m) * 1000.0;
-  Between(range, r.near_mm, r.far_mm, r.keep);
-  r.kept = cv::countNonZero(r.keep);
+  r.kept = Between(range, r.near_mm, r.far_mm, r.keep);
 }
 
 cv::Mat1b RangeFilter::InRange(const cv::Mat& depth_mm, const CameraIntrinsics& K, double near_mm,
