@@ -1,5 +1,7 @@
 #include "vision/icp.h"
 
+#include <immintrin.h>
+
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
@@ -33,10 +35,19 @@ cv::Mat ScratchImage(int slot, int rows, int cols, int type) {
   if (static_cast<int>(storage.size()) <= slot) storage.resize(slot + 1);
   const size_t bytes = static_cast<size_t>(rows) * cols * CV_ELEM_SIZE(type);
   cv::Mat& s = storage[slot];
-  if (s.total() < bytes) s.create(1, static_cast<int>(bytes + bytes / 4 + 64), CV_8U);
-  return cv::Mat(rows, cols, type, s.data);
+  // Each slot starts at its own offset in a page (slots at equal page offsets that one loop
+  // reads and writes in step, as the distance transform's, would share cache sets).
+  const size_t skew = 320 * static_cast<size_t>(slot % 12);
+  if (s.total() < bytes + skew) s.create(1, static_cast<int>(bytes + bytes / 4 + skew + 64), CV_8U);
+  return cv::Mat(rows, cols, type, s.data + skew);
 }
 enum Slot { kGridSrc, kGridDist, kGridLabels, kGrowInside, kGrowGrown, kGrowAlongX };
+
+// _mm256_i32gather_pd with a defined source (the plain one trips -Wmaybe-uninitialized).
+__attribute__((target("avx2"))) inline __m256d Gather(const double* base, __m128i index) {
+  return _mm256_mask_i32gather_pd(_mm256_setzero_pd(), base, index,
+                                  _mm256_castsi256_pd(_mm256_set1_epi64x(-1)), 8);
+}
 
 // Nearest target point by lookup: a distance transform with labels over a fine grid gives the
 // nearest target sample of every cell (stored per cell), then the exact nearest point is found
@@ -105,10 +116,30 @@ class NearestGrid {
   // `normal` (if given): the unit direction from the nearest point to p, or the nearest
   // segment's normal when p lies on the outline.
   Eigen::Vector2d Nearest(const Eigen::Vector2d& p, Eigen::Vector2d* normal = nullptr) const {
-    const int idx = index_[Cell(p)];
+    int idx, best_k;
+    const Eigen::Vector2d best = NearestOf(p, idx, best_k);
+    if (normal) *normal = NormalAt(p, best, idx, best_k);
+    return best;
+  }
+  // Nearest(p[i]) for n points into best[i] (and the normals if `normal`): 4 points at a time
+  // with AVX2 when the CPU has it, lane by lane the same operations in the same order as
+  // NearestOf (no fused multiply-add), so the same points; the rest one by one.
+  void NearestMany(const Eigen::Vector2d* p, int n, Eigen::Vector2d* best,
+                   Eigen::Vector2d* normal = nullptr) const {
+    static const bool avx2 = [] {
+      __builtin_cpu_init();
+      return __builtin_cpu_supports("avx2") != 0;
+    }();
+    int i = avx2 ? NearestMany4(p, n, best, normal) : 0;
+    for (; i < n; ++i) best[i] = Nearest(p[i], normal ? normal + i : nullptr);
+  }
+
+ private:
+  Eigen::Vector2d NearestOf(const Eigen::Vector2d& p, int& idx, int& best_k) const {
+    idx = index_[Cell(p)];
     Eigen::Vector2d best = samples_[idx];
     double bd = (best - p).squaredNorm();
-    int best_k = 3;  // the segment starting at the sample
+    best_k = 3;  // the segment starting at the sample
     for (int k = 0; k < 6; ++k) {
       const Seg& s = segs_[idx + k];
       const double t = std::clamp((p - s.a).dot(s.e) * s.inv_len2, 0.0, 1.0);
@@ -120,18 +151,85 @@ class NearestGrid {
         best_k = k;
       }
     }
-    if (normal) {
-      if (bd > 1e-18) {
-        *normal = (p - best) / std::sqrt(bd);
-      } else {
-        const Eigen::Vector2d& e = segs_[idx + best_k].e;
-        *normal = Eigen::Vector2d(-e.y(), e.x()).normalized();
-      }
-    }
     return best;
   }
+  // bd of NearestOf is (q - p).squaredNorm() of its winner q = best: recomputed alike.
+  Eigen::Vector2d NormalAt(const Eigen::Vector2d& p, const Eigen::Vector2d& best, int idx,
+                           int best_k) const {
+    const double bd = (best - p).squaredNorm();
+    if (bd > 1e-18) return (p - best) / std::sqrt(bd);
+    const Eigen::Vector2d& e = segs_[idx + best_k].e;
+    return Eigen::Vector2d(-e.y(), e.x()).normalized();
+  }
+  // NearestOf of points 0 .. 4k-1 (the largest multiple of 4 up to n) by AVX2; returns 4k.
+  __attribute__((target("avx2"))) int NearestMany4(const Eigen::Vector2d* p, int n,
+                                                   Eigen::Vector2d* best,
+                                                   Eigen::Vector2d* normal) const {
+    static_assert(sizeof(Seg) % sizeof(double) == 0 && sizeof(Eigen::Vector2d) == 16);
+    constexpr int kSeg = sizeof(Seg) / sizeof(double);  // Seg = a.x a.y e.x e.y inv_len2 (pad)
+    const double* segs = reinterpret_cast<const double*>(segs_.data());
+    const double* samples = reinterpret_cast<const double*>(samples_.data());
+    const __m256d ox = _mm256_set1_pd(origin_.x()), oy = _mm256_set1_pd(origin_.y());
+    const __m256d inv = _mm256_set1_pd(inv_cell_), half = _mm256_set1_pd(0.5);
+    const __m256d zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0);
+    const __m128i cmax = _mm_set1_epi32(cols_ - 1), rmax = _mm_set1_epi32(rows_ - 1);
+    const __m128i izero = _mm_setzero_si128(), cols = _mm_set1_epi32(cols_);
+    const int n4 = n / 4 * 4;
+    for (int i = 0; i < n4; i += 4) {
+      const __m256d x = _mm256_set_pd(p[i + 3].x(), p[i + 2].x(), p[i + 1].x(), p[i].x());
+      const __m256d y = _mm256_set_pd(p[i + 3].y(), p[i + 2].y(), p[i + 1].y(), p[i].y());
+      // Cell: clamp(int((x - o) * inv + 0.5)) (truncation, as static_cast<int>).
+      __m128i cx =
+          _mm256_cvttpd_epi32(_mm256_add_pd(_mm256_mul_pd(_mm256_sub_pd(x, ox), inv), half));
+      __m128i cy =
+          _mm256_cvttpd_epi32(_mm256_add_pd(_mm256_mul_pd(_mm256_sub_pd(y, oy), inv), half));
+      cx = _mm_max_epi32(_mm_min_epi32(cx, cmax), izero);
+      cy = _mm_max_epi32(_mm_min_epi32(cy, rmax), izero);
+      const __m128i cell = _mm_add_epi32(_mm_mullo_epi32(cy, cols), cx);
+      const __m128i idx = _mm_i32gather_epi32(index_, cell, 4);
+      const __m128i idx2 = _mm_add_epi32(idx, idx);
+      __m256d bx = Gather(samples, idx2);
+      __m256d by = Gather(samples + 1, idx2);
+      __m256d dx = _mm256_sub_pd(bx, x), dy = _mm256_sub_pd(by, y);
+      __m256d bd = _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy));
+      __m256d bk = _mm256_set1_pd(3.0);
+      const __m128i base = _mm_mullo_epi32(idx, _mm_set1_epi32(kSeg));
+      for (int k = 0; k < 6; ++k) {
+        const __m128i o = _mm_add_epi32(base, _mm_set1_epi32(k * kSeg));
+        const __m256d ax = Gather(segs, o);
+        const __m256d ay = Gather(segs + 1, o);
+        const __m256d ex = Gather(segs + 2, o);
+        const __m256d ey = Gather(segs + 3, o);
+        const __m256d il = Gather(segs + 4, o);
+        // t = clamp(((x - ax) ex + (y - ay) ey) il, 0, 1): max(0, t) keeps t unless 0 > t,
+        // min(1, t) keeps t unless 1 < t, as std::clamp.
+        __m256d t = _mm256_add_pd(_mm256_mul_pd(_mm256_sub_pd(x, ax), ex),
+                                  _mm256_mul_pd(_mm256_sub_pd(y, ay), ey));
+        t = _mm256_min_pd(one, _mm256_max_pd(zero, _mm256_mul_pd(t, il)));
+        const __m256d qx = _mm256_add_pd(ax, _mm256_mul_pd(t, ex));
+        const __m256d qy = _mm256_add_pd(ay, _mm256_mul_pd(t, ey));
+        const __m256d ddx = _mm256_sub_pd(qx, x), ddy = _mm256_sub_pd(qy, y);
+        const __m256d d = _mm256_add_pd(_mm256_mul_pd(ddx, ddx), _mm256_mul_pd(ddy, ddy));
+        const __m256d lt = _mm256_cmp_pd(d, bd, _CMP_LT_OQ);
+        bd = _mm256_blendv_pd(bd, d, lt);
+        bx = _mm256_blendv_pd(bx, qx, lt);
+        by = _mm256_blendv_pd(by, qy, lt);
+        bk = _mm256_blendv_pd(bk, _mm256_set1_pd(k), lt);
+      }
+      alignas(32) double rx[4], ry[4], rk[4];
+      alignas(16) int ri[4];
+      _mm256_store_pd(rx, bx);
+      _mm256_store_pd(ry, by);
+      _mm256_store_pd(rk, bk);
+      _mm_store_si128(reinterpret_cast<__m128i*>(ri), idx);
+      for (int j = 0; j < 4; ++j) {
+        best[i + j] = Eigen::Vector2d(rx[j], ry[j]);
+        if (normal) normal[i + j] = NormalAt(p[i + j], best[i + j], ri[j], static_cast<int>(rk[j]));
+      }
+    }
+    return n4;
+  }
 
- private:
   struct Seg {
     Eigen::Vector2d a, e;
     double inv_len2;
@@ -161,8 +259,13 @@ Eigen::Matrix2d Rot(double a) {
 
 double Rms(const std::vector<Eigen::Vector2d>& src, const NearestGrid& g, const Eigen::Matrix2d& R,
            const Eigen::Vector2d& t) {
+  thread_local std::vector<Eigen::Vector2d> moved, near;
+  moved.resize(src.size());
+  near.resize(src.size());
+  for (size_t i = 0; i < src.size(); ++i) moved[i] = R * src[i] + t;
+  g.NearestMany(moved.data(), static_cast<int>(src.size()), near.data());
   double s = 0;
-  for (const auto& p : src) s += (R * p + t - g.Nearest(R * p + t)).squaredNorm();
+  for (size_t i = 0; i < src.size(); ++i) s += (moved[i] - near[i]).squaredNorm();
   return std::sqrt(s / static_cast<double>(src.size()));
 }
 
@@ -188,10 +291,10 @@ Run RunIcp(const std::vector<Eigen::Vector2d>& src, const NearestGrid& g, double
     Eigen::Vector2d ms = Eigen::Vector2d::Zero(), mt = Eigen::Vector2d::Zero();
     for (size_t i = 0; i < src.size(); ++i) {
       moved[i] = R * src[i] + r.t;
-      near[i] = g.Nearest(moved[i]);
       ms += moved[i];
-      mt += near[i];
     }
+    g.NearestMany(moved.data(), static_cast<int>(src.size()), near.data());
+    for (size_t i = 0; i < src.size(); ++i) mt += near[i];
     ms /= static_cast<double>(src.size());
     mt /= static_cast<double>(src.size());
     Eigen::Matrix2d H = Eigen::Matrix2d::Zero();
@@ -231,9 +334,13 @@ Run RunPointToLine(const std::vector<Eigen::Vector2d>& src, const NearestGrid& g
     c /= static_cast<double>(src.size());
     Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
     Eigen::Vector3d b = Eigen::Vector3d::Zero();
+    thread_local std::vector<Eigen::Vector2d> near, normal;
+    near.resize(src.size());
+    normal.resize(src.size());
+    g.NearestMany(moved.data(), static_cast<int>(src.size()), near.data(), normal.data());
     for (size_t i = 0; i < src.size(); ++i) {
-      Eigen::Vector2d n;
-      const Eigen::Vector2d q = g.Nearest(moved[i], &n);
+      const Eigen::Vector2d& n = normal[i];
+      const Eigen::Vector2d& q = near[i];
       const Eigen::Vector2d d = moved[i] - c;
       const Eigen::Vector3d a(n.y() * d.x() - n.x() * d.y(), n.x(), n.y());  // n . (J d), n
       const double res = n.dot(moved[i] - q);
