@@ -11,6 +11,7 @@
 #include "common/error.h"
 #include "common/file_io.h"
 #include "common/log.h"
+#include "geometry/polygon_ops.h"
 #include "hw/sim/sim_camera.h"
 #include "hw/sim/sim_cell.h"
 #include "render/renderer.h"
@@ -227,9 +228,15 @@ class Scorer : public task::TaskObserver {
         const Eigen::Vector2d off = (X_WP.translation() - X_WPi.translation()).head<2>() * 1e3;
         const double turn = std::remainder(
             std::atan2(X_WP(1, 0), X_WP(0, 0)) - std::atan2(X_WPi(1, 0), X_WPi(0, 0)), 2 * M_PI);
+        const Eigen::Vector2d aim = (a.place_aim_W - X_WPi.translation().head<2>()) * 1e3;
+        const int tool_link = world_.FindLink("tool_point");
+        const Eigen::Vector2d tool =
+            (world_.LinkPose(tool_link).translation().head<2>() - a.place_target_W) * 1e3;
         KITTWIN_LOG(kDebug, "truth: " << scene_.parts[part].name << " hangs off its pocket by ("
                                       << off.transpose() << ") mm, turned " << turn * 180 / M_PI
-                                      << " deg, before the release");
+                                      << " deg, before the release; aimed at (" << aim.transpose()
+                                      << ") mm off the pocket, tool (" << tool.transpose()
+                                      << ") mm off its target");
       }
     }
     if (e == task::TaskEvent::kFinalGraspClosed || e == task::TaskEvent::kReleased) {
@@ -242,6 +249,13 @@ class Scorer : public task::TaskObserver {
       prev_ = xy;
       slip_true_.reset();
     } else if (e == task::TaskEvent::kFirstReleaseDone) {
+      // The centroid of the footprint (the camera's centroid), not the body origin.
+      const Pose X_WP = world_.TruePartPose(part);
+      const auto c = geometry::ComputePrincipalAxes(scene_.parts[part].footprint).centroid;
+      KITTWIN_LOG(kDebug,
+                  "truth: " << scene_.parts[part].name << " centroid at "
+                            << (X_WP * Eigen::Vector3d(c.x(), c.y(), 0)).head<2>().transpose()
+                            << " after the release");
       slip_true_ = xy - prev_;
       prev_ = xy;
     }

@@ -95,15 +95,48 @@ KittingTask::Move KittingTask::Execute(const MotionPlan& plan, AttemptReport* a,
   return Move::kArm;
 }
 
+bool KittingTask::Escape(AttemptReport* a) {
+  // The hand stands where it came down (or where a release left it) and the perceived scene
+  // says it touches something: a part pushed against the fingers, an opening wider than the
+  // model allows. Going back up the line it came down is safe; the scene is set aside for that
+  // line only, then restored.
+  const Pose X_WF = cell_.X_WR * hw_.arm->GetState().X_BF;
+  const Pose X_WT = X_WF * cell_.X_FT;
+  const double up_z = std::max(X_WT.translation().z(), cell_.table_top_z() + p_.transit_height_m);
+  if (up_z - X_WT.translation().z() < 1e-3) return false;
+  const Eigen::Vector3d p(X_WT.translation().x(), X_WT.translation().y(), up_z);
+  const int skip = obstacle_skip_;
+  const std::optional<PerceivedObstacle> extra = obstacle_extra_;
+  motion_.SetObstacles({});
+  MotionPlan plan =
+      motion_.PlanLine(hw_.arm->GetState().q, FlangeForTool(p, CurrentYaw(), cell_.X_FT));
+  SetObstacles(skip, extra);
+  ++a->plans;
+  if (!plan.ok()) return false;
+  KITTWIN_LOG(kDebug, "escape: the start was in collision; straight up "
+                          << (up_z - X_WT.translation().z()) * 1000 << " mm");
+  ++a->escapes;
+  return Execute(plan, a, "escape") == Move::kOk;
+}
+
 KittingTask::Move KittingTask::MoveFree(const Pose& X_WF, AttemptReport* a,
                                         const std::string& stage) {
-  const robot::JointVector q = hw_.arm->GetState().q;
+  robot::JointVector q = hw_.arm->GetState().q;
   const int tries = 1 + (p_.check_trajectories ? p_.max_replans : 0);
   MotionPlan last;
+  bool escaped = false;
   for (int k = 0; k < tries; ++k) {
     MotionPlan plan = motion_.PlanTo(q, X_WF, planner_rng_.Next());
     ++a->plans;
     if (k > 0) ++a->replans;
+    if (plan.outcome == PlanOutcome::kInvalidStart && p_.escape_up && !escaped) {
+      escaped = true;
+      if (Escape(a)) {
+        q = hw_.arm->GetState().q;
+        plan = motion_.PlanTo(q, X_WF, planner_rng_.Next());
+        ++a->plans;
+      }
+    }
     if (plan.ok() && p_.check_trajectories && !motion_.Check(plan.trajectory)) {
       plan.outcome = PlanOutcome::kNoPath;
       plan.message = "the trajectory failed the re-check";
@@ -124,6 +157,20 @@ KittingTask::Move KittingTask::MoveLine(const Pose& X_WF, AttemptReport* a,
   // A line is checked densely as it is made; the re-check is for sampled plans (MoveFree).
   MotionPlan plan = motion_.PlanLine(q, X_WF);
   ++a->plans;
+  if (plan.outcome == PlanOutcome::kInvalidStart && p_.escape_up) {
+    // Going up from a start in collision (lifting off a part): the same escape, if it is up.
+    const Pose X_now = cell_.X_WR * hw_.arm->GetState().X_BF;
+    const Eigen::Vector3d d = X_WF.translation() - X_now.translation();
+    if (d.z() > 0 && d.head<2>().norm() < 1e-3) {
+      const int skip = obstacle_skip_;
+      const std::optional<PerceivedObstacle> extra = obstacle_extra_;
+      motion_.SetObstacles({});
+      plan = motion_.PlanLine(q, X_WF);
+      SetObstacles(skip, extra);
+      ++a->plans;
+      if (plan.ok()) ++a->escapes;
+    }
+  }
   if (!plan.ok()) {
     a->status = AttemptStatus::kPlanner;
     a->planner = plan.outcome;
@@ -213,6 +260,8 @@ void KittingTask::Open() {
 }
 
 void KittingTask::SetObstacles(int skip_object, std::optional<PerceivedObstacle> extra) {
+  obstacle_skip_ = skip_object;
+  obstacle_extra_ = extra;
   const double table_z = cell_.table_top_z();
   std::vector<PerceivedObstacle> obs;
   if (extra) obs.push_back(*extra);
@@ -328,6 +377,7 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
     last = *again;
     top_z = again->top_z_W;
     support_z = again->top_z_W - again->step_m;
+    KITTWIN_LOG(kDebug, "look again: object " << obj << " at " << again->centroid_W.transpose());
     KITTWIN_LOG(kDebug, "release moved object " << obj << " by " << moved.norm() * 1000
                                                 << " mm; it is " << shift.norm() * 1000
                                                 << " mm from the grasp centre");
@@ -382,6 +432,7 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
   const double yaw_p = yaw_g + rotation;
   const Eigen::Vector2d carried = CarriedOffset(shift, yaw_g, yaw_p);
   Eigen::Vector2d target = hole.centroid_W - carried;
+  a.place_aim_W = hole.centroid_W;
   const double tool_above_bottom = grasp_z - (last.top_z_W - height);
   double release_z = hole.top_z_W + p_.release_gap_m + tool_above_bottom;
 

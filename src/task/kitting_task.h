@@ -53,9 +53,11 @@ struct AttemptReport {
   int plans = 0, replans = 0;  // plans made; extra ones after a failed plan or check
   int grasps = 0;              // closings of the gripper on this object
   int corrections = 0;         // closed-loop re-placements
+  int escapes = 0;             // straight-up moves out of a start the perceived scene blocked
   std::optional<Eigen::Vector2d> slip_measured_W;  // centroid shift of the last release, W xy
   double place_rotation_rad = 0;                   // ICP rotation applied
   Eigen::Vector2d place_target_W = Eigen::Vector2d::Zero();  // where the tool released
+  Eigen::Vector2d place_aim_W = Eigen::Vector2d::Zero();     // where the part's centroid was aimed
   double t_start_s = 0, t_end_s = 0;                         // clock time
 };
 
@@ -117,6 +119,9 @@ class KittingTask {
   double GraspToolZ(double support_z) const;
   void Attempt(int object, AttemptReport& a);
   void SetObstacles(int skip_object, std::optional<PerceivedObstacle> extra = std::nullopt);
+  /// When the perceived scene says the hand's current pose collides: straight up to the transit
+  /// height with the scene set aside (the way it came down). False when that is not possible.
+  bool Escape(AttemptReport* a);
 
   const CellDescription& cell_;
   StrategyParams p_;
@@ -129,6 +134,8 @@ class KittingTask {
   double reach_open_ = 0.0, reach_close_ = 0.0;  // fingers beyond the tool point (Motion)
   int opening_ = 0;                              // finger position the hand opens to
   int contact_position_ = -1;                    // where the last close stopped (counts)
+  int obstacle_skip_ = -1;                       // the last SetObstacles arguments
+  std::optional<PerceivedObstacle> obstacle_extra_;
   Rng planner_rng_{0};
 };
 

@@ -45,6 +45,7 @@ StrategyParams StrategyParams::FromParamSet(const std::string& strategy, const P
 StrategyParams StrategyParams::Build(const std::string& strategy, const ParamSet& p) {
   StrategyParams s;
   if (strategy == "improved") {
+    s.escape_up = true;
     s.global_matching = true;
     s.robust_icp = true;
     s.regrasp_until_settled = true;
@@ -71,6 +72,7 @@ StrategyParams StrategyParams::Build(const std::string& strategy, const ParamSet
   s.approach_position = p.Int("approach_position", s.approach_position, 0, 254);
   s.preshape_step = p.Int("preshape_step", s.preshape_step, 1, 255);
   s.release_margin = p.Int("release_margin", s.release_margin, 0, 255);
+  s.escape_up = p.Bool("escape_up", s.escape_up);
   s.seated_check = p.Bool("seated_check", s.seated_check);
   s.seated_margin_m = p.Double("seated_margin_m", s.seated_margin_m, 0.0, 0.05);
   s.place_tolerance_m = p.Double("place_tolerance_m", s.place_tolerance_m, 0.0, 0.05);

@@ -23,13 +23,14 @@ struct StrategyParams {
   int max_replans = 0;
   bool closed_loop_place = false;  // look at the placed part and correct it
   int max_place_corrections = 0;
-  bool preshape_fingers = false;      // open the hand only as wide as the perceived scene allows:
-  int approach_position = 150;        //   the widest of open_position, +preshape_step, ... up to
-  int release_margin = 60;            // a release opens this many counts beyond the contact
-  int preshape_step = 15;             //   approach_position whose grasp pose is collision-free with
-                                      //   the target part itself an obstacle (else open_position)
-  bool seated_check = true;           // closed loop: a part whose top is sunk is in
-  double seated_margin_m = 0.002;     //   (sunk by the pocket depth less this margin)
+  bool preshape_fingers = false;   // open the hand only as wide as the perceived scene allows:
+  int approach_position = 150;     //   the widest of open_position, +preshape_step, ... up to
+  int release_margin = 60;         // a release opens this many counts beyond the contact
+  int preshape_step = 15;          //   approach_position whose grasp pose is collision-free with
+                                   //   the target part itself an obstacle (else open_position)
+  bool escape_up = false;          // a start in collision: straight up first (KittingTask::Escape)
+  bool seated_check = true;        // closed loop: a part whose top is sunk is in
+  double seated_margin_m = 0.002;  //   (sunk by the pocket depth less this margin)
   double place_tolerance_m = 0.0012;  // closed loop: centroid offset that triggers a correction
   double place_angle_tolerance_rad = 0.03;  // closed loop: rotation that triggers a correction
   // --- geometry of the moves ---
