@@ -1,11 +1,57 @@
 #include "vision/edge_detector.h"
 
+#include <algorithm>
+#include <cstdint>
 #include <opencv2/imgproc.hpp>
+#include <vector>
 
 #include "common/error.h"
 #include "vision/median5.h"
 
 namespace kittwin::vision {
+
+__attribute__((target_clones("avx2", "default"))) void Sobel3OfDepth(const cv::Mat1w& depth,
+                                                                     cv::Mat1s& dx, cv::Mat1s& dy) {
+  const int W = depth.cols, H = depth.rows;
+  if (W < 2 || H < 2) {  // (BORDER_REFLECT_101 needs 2 pixels; OpenCV handles the rest)
+    cv::Mat d16;
+    depth.convertTo(d16, CV_16S);
+    cv::Sobel(d16, dx, CV_16S, 1, 0, 3);
+    cv::Sobel(d16, dy, CV_16S, 0, 1, 3);
+    return;
+  }
+  dx.create(depth.size());
+  dy.create(depth.size());
+  // Rows y-1, y, y+1 of min(depth, 32767) (convertTo's saturation), with the two columns
+  // BORDER_REFLECT_101 puts beyond each end (x = -1 is x = 1, x = W is x = W - 2).
+  thread_local std::vector<int32_t> rows;
+  rows.resize(3 * static_cast<size_t>(W + 2));
+  auto load = [&](int y, int32_t* r) {
+    const uint16_t* d = depth.ptr<uint16_t>(y);
+    for (int x = 0; x < W; ++x) r[x + 1] = std::min<int32_t>(d[x], 32767);
+    r[0] = r[2];
+    r[W + 1] = r[W - 1];
+  };
+  // Row r of the image in buf[r % 3] (each row converted once); rows -1 and H reflect to 1, H-2.
+  int32_t* buf[3] = {rows.data(), rows.data() + (W + 2), rows.data() + 2 * (W + 2)};
+  load(0, buf[0]);
+  load(1, buf[1]);
+  for (int y = 0; y < H; ++y) {
+    if (y + 1 < H && y >= 1) load(y + 1, buf[(y + 1) % 3]);
+    const int32_t* m = buf[y % 3];
+    const int32_t* a = y == 0 ? buf[1] : buf[(y + 2) % 3];                // row y - 1
+    const int32_t* b = y == H - 1 ? buf[(H - 2) % 3] : buf[(y + 1) % 3];  // row y + 1
+    int16_t* ox = dx.ptr<int16_t>(y);
+    int16_t* oy = dy.ptr<int16_t>(y);
+    for (int x = 0; x < W; ++x) {
+      // Columns x-1, x, x+1 are at x, x+1, x+2.
+      const int32_t gx = (a[x + 2] + 2 * m[x + 2] + b[x + 2]) - (a[x] + 2 * m[x] + b[x]);
+      const int32_t gy = (b[x] + 2 * b[x + 1] + b[x + 2]) - (a[x] + 2 * a[x + 1] + a[x + 2]);
+      ox[x] = static_cast<int16_t>(std::clamp<int32_t>(gx, -32768, 32767));
+      oy[x] = static_cast<int16_t>(std::clamp<int32_t>(gy, -32768, 32767));
+    }
+  }
+}
 
 EdgeDetector::Params EdgeDetector::Params::Read(const ParamSet& s) {
   Params p;
@@ -47,7 +93,8 @@ void EdgeDetector::Apply(const cv::Mat& depth_mm, const cv::Mat1b& keep_raw,
   // Intermediate images live in per-thread buffers reused frame after frame (a fresh 640x480
   // buffer per step is page-faulted afresh by glibc's mmap'd allocations).
   thread_local struct {
-    cv::Mat despeckled, grown, no_data, filled_raw, d16, dx, dy, closed, keep_grown;
+    cv::Mat despeckled, grown, no_data, filled_raw, closed, keep_grown;
+    cv::Mat1s dx, dy;
   } w;
   const cv::Mat* src = &depth_mm;
   if (p_.fill_px > 0) {
@@ -69,9 +116,7 @@ void EdgeDetector::Apply(const cv::Mat& depth_mm, const cv::Mat1b& keep_raw,
   }
   // Sobel in mm (16S: depths up to 32.7 m), Canny on the given derivatives. A step of h mm
   // gives a 3x3 Sobel response of 4h, hence the factor.
-  d.convertTo(w.d16, CV_16S);
-  cv::Sobel(w.d16, w.dx, CV_16S, 1, 0, 3);
-  cv::Sobel(w.d16, w.dy, CV_16S, 0, 1, 3);
+  Sobel3OfDepth(d, w.dx, w.dy);
   cv::Canny(w.dx, w.dy, r.raw, 4.0 * p_.canny_low_mm, 4.0 * p_.canny_high_mm, true);
   if (p_.clean_kernel_px > 1 && p_.clean_iterations > 0) {
     const cv::Mat k =

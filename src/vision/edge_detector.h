@@ -52,4 +52,9 @@ class EdgeDetector {
   Params p_;
 };
 
+/// The 3x3 Sobel derivatives of a depth image as the detector takes them: exactly
+/// depth.convertTo(d16, CV_16S) then cv::Sobel(d16, dx|dy, CV_16S, 1, 0 | 0, 1, 3) (integer
+/// kernels on 16-bit values: OpenCV's float sums are exact, then saturated), in one pass.
+void Sobel3OfDepth(const cv::Mat1w& depth, cv::Mat1s& dx, cv::Mat1s& dy);
+
 }  // namespace kittwin::vision

@@ -171,5 +171,26 @@ TEST(EdgeDetectorTest, Median5EqualsOpenCv) {
   }
 }
 
+TEST(EdgeDetectorTest, SobelOfDepthEqualsOpenCv) {
+  Rng rng(7);
+  for (const cv::Size size :
+       {cv::Size(2, 2), cv::Size(3, 5), cv::Size(17, 9), cv::Size(640, 480)}) {
+    for (int range : {50, 3000, 65536}) {
+      cv::Mat1w d(size);
+      for (int y = 0; y < d.rows; ++y)
+        for (int x = 0; x < d.cols; ++x)
+          d(y, x) = static_cast<uint16_t>(std::min<int64_t>(65535, rng.UniformInt(0, range - 1)));
+      cv::Mat d16, ex, ey;
+      d.convertTo(d16, CV_16S);
+      cv::Sobel(d16, ex, CV_16S, 1, 0, 3);
+      cv::Sobel(d16, ey, CV_16S, 0, 1, 3);
+      cv::Mat1s gx, gy;
+      Sobel3OfDepth(d, gx, gy);
+      ASSERT_EQ(cv::norm(gx, ex, cv::NORM_INF), 0) << size << " range " << range;
+      ASSERT_EQ(cv::norm(gy, ey, cv::NORM_INF), 0) << size << " range " << range;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace kittwin::vision
