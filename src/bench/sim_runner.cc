@@ -248,14 +248,18 @@ class Scorer : public task::TaskObserver {
     if (e == task::TaskEvent::kBeforeFirstGrasp) {
       prev_ = xy;
       slip_true_.reset();
-    } else if (e == task::TaskEvent::kFirstReleaseDone) {
+    } else if (e == task::TaskEvent::kFirstReleaseDone || e == task::TaskEvent::kGraspClosed) {
       // The centroid of the footprint (the camera's centroid), not the body origin.
       const Pose X_WP = world_.TruePartPose(part);
       const auto c = geometry::ComputePrincipalAxes(scene_.parts[part].footprint).centroid;
-      KITTWIN_LOG(kDebug,
-                  "truth: " << scene_.parts[part].name << " centroid at "
-                            << (X_WP * Eigen::Vector3d(c.x(), c.y(), 0)).head<2>().transpose()
-                            << " after the release");
+      const Eigen::Matrix3d R = X_WP.linear();
+      KITTWIN_LOG(
+          kDebug,
+          "truth: " << scene_.parts[part].name << " centroid at "
+                    << (X_WP * Eigen::Vector3d(c.x(), c.y(), 0)).head<2>().transpose() << " yaw "
+                    << std::atan2(R(1, 0), R(0, 0)) * 180 / M_PI
+                    << (e == task::TaskEvent::kGraspClosed ? " held" : " after the release"));
+      if (e == task::TaskEvent::kGraspClosed) return;
       slip_true_ = xy - prev_;
       prev_ = xy;
     }

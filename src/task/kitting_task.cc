@@ -345,6 +345,7 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
     }
     *held = Close();
     ++a.grasps;
+    if (observer_) observer_->OnEvent(TaskEvent::kGraspClosed, a);
     return Move::kOk;
   };
   Open();

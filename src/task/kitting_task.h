@@ -73,6 +73,7 @@ enum class TaskEvent {
   kOverviewsDone,
   kBeforeFirstGrasp,  // above the object, before the fingers first touch it
   kFirstReleaseDone,  // released after a grasp, arm back at the look pose
+  kGraspClosed,       // after every closing of the fingers on the part
   kFinalGraspClosed,  // holding the part for the transfer
   kBeforeRelease,     // over the hole at the release height, still holding the part
   kReleased,          // released over the hole

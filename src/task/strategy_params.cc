@@ -53,7 +53,7 @@ StrategyParams StrategyParams::Build(const std::string& strategy, const ParamSet
     s.check_trajectories = true;
     s.max_replans = 4;
     s.closed_loop_place = true;
-    s.max_place_corrections = 2;
+    s.max_place_corrections = 4;
     s.preshape_fingers = true;
   } else if (strategy != "paper") {
     throw InputError("option --strategy: value '" + strategy + "' must be paper or improved");

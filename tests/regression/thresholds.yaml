@@ -2,8 +2,8 @@
 # benchmark per case, fixed seed, whose rates must stay at or above these floors. The runs are
 # deterministic (same scene, seed and build give the same summary.json), so a floor below the
 # measured value only leaves room for honest changes of behaviour; raise a floor when a change
-# raises the rate. Measured values (2026-12-13, with the worm-gear fingers and the fixed-pose
-# re-grasp) are in the comments; see
+# raises the rate. Measured values (2026-12-13, worm-gear fingers, smooth opening, fixed-pose
+# re-grasp, 4 corrections) are in the comments; see
 # docs/benchmark.md "## The regression gate" for how to update them.
 cases:
   - name: paper_cell_paper
@@ -12,7 +12,7 @@ cases:
     iterations: 3
     seed: 2016
     min_matching: 0.95          # measured 21/21 = 1.00
-    min_overall: 0.25           # measured 3/9 = 0.33 (planner failures left out, as the paper)
+    min_overall: 0.30           # measured 4/9 = 0.44 (planner failures left out, as the paper)
     max_planner_failures: 14    # measured 12 of 21 (the open hand meets a neighbour)
   - name: paper_cell_improved
     scene: scenes/paper_cell.yaml
@@ -20,7 +20,7 @@ cases:
     iterations: 3
     seed: 2016
     min_matching: 0.95          # measured 21/21 = 1.00
-    min_overall: 0.55           # measured 14/21 = 0.67
+    min_overall: 0.80           # measured 19/21 = 0.90
     max_planner_failures: 2     # measured 0 of 21
   - name: other_parts_improved  # not the paper's parts: the system is object agnostic
     scene: tests/scenes/other_parts.yaml

@@ -118,6 +118,14 @@ void SimGripper::Servo(double /*t*/) {
     if (!closing) {
       // Opening (or holding): a new open command releases every phalanx.
       if (goal < F.g - 1e-9) {
+        if (!F.opening && options_.smooth_opening) {
+          F.opening = true;
+          F.open_g0 = F.g;
+          const auto table = Targets(Finger{F.joint, F.link, F.g});
+          for (int k = 0; k < 3; ++k) {
+            F.open_offset[k] = world_.JointPosition(F.joint[k]) - table[k];
+          }
+        }
         F.locked = {false, false, false};
         F.g = std::max(goal, F.g - counts_per_s * dt);
         F.dt = F.g <= goal + 1e-9 ? 3 : 0;
@@ -125,12 +133,18 @@ void SimGripper::Servo(double /*t*/) {
         F.dt = 3;
       }
     } else if (stalled) {
+      F.opening = false;
       F.dt = 2;
     } else {
       F.g = std::min(goal, F.g + counts_per_s * dt);
       F.dt = F.g >= goal - 1e-9 ? (F.locked[0] || F.locked[1] ? 2 : 3) : 0;
     }
-    const auto targets = Targets(F);
+    if (closing) F.opening = false;
+    auto targets = Targets(F);
+    if (F.opening && F.open_g0 > 1e-9) {
+      const double fade = std::clamp(F.g / F.open_g0, 0.0, 1.0);
+      for (int k = 0; k < 3; ++k) targets[k] += F.open_offset[k] * fade;
+    }
     const bool squeeze_all = options_.squeeze_whole_finger && F.dt == 2;
     // The drive is a worm gear: a finger stopped by contact cannot be pushed open. When it
     // stops, each joint's lower limit is set where the joint is (once: a limit that followed the

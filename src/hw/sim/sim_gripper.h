@@ -31,6 +31,10 @@ struct SimGripperOptions {
   /// Once a finger is stopped by contact its actuator keeps driving every phalanx with the
   /// grip torque (the linkage pushes the whole finger), not only the stopped one.
   bool squeeze_whole_finger = false;
+  /// Opening starts from where the phalanges are, not from the no-contact table: a phalanx
+  /// stopped short of the table would otherwise snap closed by the difference as the fingers let
+  /// go, and flick the part (measured: released parts moved 5-12 mm, one 12 cm).
+  bool smooth_opening = true;
   /// A finger stopped by contact cannot be pushed open (the real drive is a worm gear): its
   /// joints cannot open beyond where they were when it stopped. Off, finger A (alone against B
   /// and C) gave way and small parts slid 8-10 mm in the hand during a carry.
@@ -65,6 +69,11 @@ class SimGripper : public Gripper {
     std::array<double, 3> lock_g{};  // actuator position at which each phalanx stopped
     std::array<double, 3> ratchet{};
     std::array<bool, 3> ratchet_on{};
+    // Opening from where contact left the phalanges: their offsets from the no-contact table at
+    // the start of the opening, faded out as the actuator returns (no joint snaps to the table).
+    bool opening = false;
+    double open_g0 = 0.0;
+    std::array<double, 3> open_offset{};
     uint8_t dt = 3;  // gDT: 0 moving, 2 contact closing, 1 contact opening, 3 at target
   };
   void Servo(double t);
