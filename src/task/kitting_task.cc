@@ -212,20 +212,42 @@ void KittingTask::ChooseOpening(int obj, const Blob& target, double support_z,
   }
   // The target is an obstacle too: an opening whose fingers would touch it is too narrow.
   SetObstacles(obj, PerceivedObstacle{"target", target.outline_W, support_z, target.top_z_W});
-  const double yaws[2] = {*yaw, *yaw + M_PI};  // finger A on either side of the part
+  // Finger A on either side of the part, across its principal axis; when no opening clears the
+  // neighbours that way, turned from it by preshape_turn_step_rad, 2 steps, ... up to
+  // preshape_max_turn_rad (a grasp a little off the axis is better than none).
+  std::vector<double> turns = {0.0};
+  if (p_.preshape_turn_step_rad > 0) {
+    for (double t = p_.preshape_turn_step_rad; t <= p_.preshape_max_turn_rad + 1e-9;
+         t += p_.preshape_turn_step_rad) {
+      turns.push_back(t);
+      turns.push_back(-t);
+    }
+  }
+  const double axis_yaw = *yaw;
   int chosen = -1;
-  for (int p = p_.open_position;
-       p <= std::max(p_.open_position, p_.approach_position) && chosen < 0; p += p_.preshape_step) {
-    SetOpening(p);
-    for (double y : yaws) {
-      if (motion_.IsFree(FlangeForTool({xy.x(), xy.y(), GraspToolZ(support_z)}, y, cell_.X_FT)) &&
-          motion_.IsFree(
-              FlangeForTool({xy.x(), xy.y(), AboveToolZ(target.top_z_W)}, y, cell_.X_FT))) {
-        chosen = p;
-        *yaw = y;
-        break;
+  double chosen_turn = 0.0;
+  for (double turn : turns) {
+    const double yaws[2] = {axis_yaw + turn, axis_yaw + turn + M_PI};
+    for (int p = p_.open_position;
+         p <= std::max(p_.open_position, p_.approach_position) && chosen < 0;
+         p += p_.preshape_step) {
+      SetOpening(p);
+      for (double y : yaws) {
+        if (motion_.IsFree(FlangeForTool({xy.x(), xy.y(), GraspToolZ(support_z)}, y, cell_.X_FT)) &&
+            motion_.IsFree(
+                FlangeForTool({xy.x(), xy.y(), AboveToolZ(target.top_z_W)}, y, cell_.X_FT))) {
+          chosen = p;
+          chosen_turn = turn;
+          *yaw = y;
+          break;
+        }
       }
     }
+    if (chosen >= 0) break;
+  }
+  if (chosen >= 0 && chosen_turn != 0.0) {
+    KITTWIN_LOG(kDebug, "preshape for object " << obj << ": turned " << chosen_turn * 180 / M_PI
+                                               << " deg off the principal axis");
   }
   SetObstacles(obj);
   KITTWIN_LOG(kDebug, "preshape for object " << obj << ": " << chosen);

@@ -1,5 +1,7 @@
 #include "task/strategy_params.h"
 
+#include <cmath>
+
 #include "common/error.h"
 
 namespace kittwin::task {
@@ -55,6 +57,8 @@ StrategyParams StrategyParams::Build(const std::string& strategy, const ParamSet
     s.closed_loop_place = true;
     s.max_place_corrections = 4;
     s.preshape_fingers = true;
+    s.preshape_turn_step_rad = 15 * M_PI / 180;
+    s.preshape_max_turn_rad = 30 * M_PI / 180;
   } else if (strategy != "paper") {
     throw InputError("option --strategy: value '" + strategy + "' must be paper or improved");
   }
@@ -71,6 +75,10 @@ StrategyParams StrategyParams::Build(const std::string& strategy, const ParamSet
   s.preshape_fingers = p.Bool("preshape_fingers", s.preshape_fingers);
   s.approach_position = p.Int("approach_position", s.approach_position, 0, 254);
   s.preshape_step = p.Int("preshape_step", s.preshape_step, 1, 255);
+  s.preshape_turn_step_rad =
+      p.Double("preshape_turn_step_rad", s.preshape_turn_step_rad, 0.0, M_PI / 2);
+  s.preshape_max_turn_rad =
+      p.Double("preshape_max_turn_rad", s.preshape_max_turn_rad, 0.0, M_PI / 2);
   s.release_margin = p.Int("release_margin", s.release_margin, 0, 255);
   s.escape_up = p.Bool("escape_up", s.escape_up);
   s.seated_check = p.Bool("seated_check", s.seated_check);

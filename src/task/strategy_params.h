@@ -23,11 +23,13 @@ struct StrategyParams {
   int max_replans = 0;
   bool closed_loop_place = false;  // look at the placed part and correct it
   int max_place_corrections = 0;
-  bool preshape_fingers = false;   // open the hand only as wide as the perceived scene allows:
-  int approach_position = 150;     //   the widest of open_position, +preshape_step, ... up to
-  int release_margin = 60;         // a release opens this many counts beyond the contact
-  int preshape_step = 15;          //   approach_position whose grasp pose is collision-free with
-                                   //   the target part itself an obstacle (else open_position)
+  bool preshape_fingers = false;  // open the hand only as wide as the perceived scene allows:
+  int approach_position = 150;    //   the widest of open_position, +preshape_step, ... up to
+  int release_margin = 60;        // a release opens this many counts beyond the contact
+  int preshape_step = 15;         //   approach_position whose grasp pose is collision-free with
+                                  //   the target part itself an obstacle (else open_position)
+  double preshape_turn_step_rad = 0.0;  // no opening clears: turn the grasp off the axis by
+  double preshape_max_turn_rad = 0.0;   //   this step, up to this (improved: 15, 30 degrees)
   bool escape_up = false;          // a start in collision: straight up first (KittingTask::Escape)
   bool seated_check = true;        // closed loop: a part whose top is sunk is in
   double seated_margin_m = 0.002;  //   (sunk by the pocket depth less this margin)

@@ -28,5 +28,5 @@ cases:
     iterations: 2
     seed: 11                    # the scene's own seed
     min_matching: 0.90          # measured 10/10 = 1.00
-    min_overall: 0.50           # measured 6/8 = 0.75
-    max_planner_failures: 3     # measured 2 of 10
+    min_overall: 0.50           # measured 7/10 = 0.70
+    max_planner_failures: 2     # measured 0 of 10
