@@ -30,7 +30,10 @@ RunFn SetupBench(CLI::App& app) {
         bench::RunInfoForScene(s, cli->scene, seed, cli->strategy, iterations);
     bench::BenchOptions o = bench::MakeBenchOptions(*cli, info);
     // Built even with --jobs > 1: it checks the strategy, vision and planning parameters once.
-    bench::SimIterationRunner runner(s, {cli->strategy, seed, false});
+    bench::SimRunnerOptions ro;
+    ro.strategy = cli->strategy;
+    ro.seed = seed;
+    bench::SimIterationRunner runner(s, ro);
     const int rc = bench::RunBench(o, &runner);
     std::printf("kittwin bench: %s/report.md (summary.json, attempts.jsonl, timing.json)\n",
                 cli->out.c_str());

@@ -87,7 +87,9 @@ TEST(PartsTest, PaperSetMatchesTheIssue) {
   const double a3 = geometry::Area(by_name["No.3"]->footprint);
   EXPECT_TRUE(by_name["No.3"]->rotationally_symmetric);
   for (const PartSpec& p : parts) {
-    if (p.name != "No.3") EXPECT_FALSE(p.rotationally_symmetric) << p.name;
+    if (p.name != "No.3") {
+      EXPECT_FALSE(p.rotationally_symmetric) << p.name;
+    }
     EXPECT_LE(geometry::Area(p.footprint), a3 * 1.0001) << "No.3 is the largest";
   }
   // No.2 and No.5 small and detailed: many outline points.
