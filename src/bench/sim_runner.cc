@@ -229,13 +229,12 @@ class Scorer : public task::TaskObserver {
         const double turn = std::remainder(
             std::atan2(X_WP(1, 0), X_WP(0, 0)) - std::atan2(X_WPi(1, 0), X_WPi(0, 0)), 2 * M_PI);
         const Eigen::Vector2d aim = (a.place_aim_W - X_WPi.translation().head<2>()) * 1e3;
-        const int tool_link = world_.FindLink("tool_point");
-        const Eigen::Vector2d tool =
-            (world_.LinkPose(tool_link).translation().head<2>() - a.place_target_W) * 1e3;
+        const Eigen::Vector2d tool_off =
+            (world_.LinkPose(tool).translation().head<2>() - a.place_target_W) * 1e3;
         KITTWIN_LOG(kDebug, "truth: " << scene_.parts[part].name << " hangs off its pocket by ("
                                       << off.transpose() << ") mm, turned " << turn * 180 / M_PI
                                       << " deg, before the release; aimed at (" << aim.transpose()
-                                      << ") mm off the pocket, tool (" << tool.transpose()
+                                      << ") mm off the pocket, tool (" << tool_off.transpose()
                                       << ") mm off its target");
       }
     }
@@ -251,7 +250,7 @@ class Scorer : public task::TaskObserver {
     } else if (e == task::TaskEvent::kFirstReleaseDone || e == task::TaskEvent::kGraspClosed) {
       // The centroid of the footprint (the camera's centroid), not the body origin.
       const Pose X_WP = world_.TruePartPose(part);
-      const auto c = geometry::ComputePrincipalAxes(scene_.parts[part].footprint).centroid;
+      const Eigen::Vector2d c = geometry::Centroid(scene_.parts[part].footprint);
       const Eigen::Matrix3d R = X_WP.linear();
       KITTWIN_LOG(
           kDebug,

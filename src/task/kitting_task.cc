@@ -105,18 +105,22 @@ bool KittingTask::Escape(AttemptReport* a) {
   const double up_z = std::max(X_WT.translation().z(), cell_.table_top_z() + p_.transit_height_m);
   if (up_z - X_WT.translation().z() < 1e-3) return false;
   const Eigen::Vector3d p(X_WT.translation().x(), X_WT.translation().y(), up_z);
-  const int skip = obstacle_skip_;
-  const std::optional<PerceivedObstacle> extra = obstacle_extra_;
-  motion_.SetObstacles({});
-  MotionPlan plan =
-      motion_.PlanLine(hw_.arm->GetState().q, FlangeForTool(p, CurrentYaw(), cell_.X_FT));
-  SetObstacles(skip, extra);
+  const MotionPlan plan =
+      PlanLineSceneAside(hw_.arm->GetState().q, FlangeForTool(p, CurrentYaw(), cell_.X_FT));
   ++a->plans;
   if (!plan.ok()) return false;
   KITTWIN_LOG(kDebug, "escape: the start was in collision; straight up "
                           << (up_z - X_WT.translation().z()) * 1000 << " mm");
-  ++a->escapes;
   return Execute(plan, a, "escape") == Move::kOk;
+}
+
+MotionPlan KittingTask::PlanLineSceneAside(const robot::JointVector& q, const Pose& X_WF) {
+  const int skip = obstacle_skip_;
+  const std::optional<PerceivedObstacle> extra = obstacle_extra_;
+  motion_.SetObstacles({});
+  MotionPlan plan = motion_.PlanLine(q, X_WF);
+  SetObstacles(skip, extra);
+  return plan;
 }
 
 KittingTask::Move KittingTask::MoveFree(const Pose& X_WF, AttemptReport* a,
@@ -162,13 +166,8 @@ KittingTask::Move KittingTask::MoveLine(const Pose& X_WF, AttemptReport* a,
     const Pose X_now = cell_.X_WR * hw_.arm->GetState().X_BF;
     const Eigen::Vector3d d = X_WF.translation() - X_now.translation();
     if (d.z() > 0 && d.head<2>().norm() < 1e-3) {
-      const int skip = obstacle_skip_;
-      const std::optional<PerceivedObstacle> extra = obstacle_extra_;
-      motion_.SetObstacles({});
-      plan = motion_.PlanLine(q, X_WF);
-      SetObstacles(skip, extra);
+      plan = PlanLineSceneAside(q, X_WF);
       ++a->plans;
-      if (plan.ok()) ++a->escapes;
     }
   }
   if (!plan.ok()) {
@@ -245,12 +244,10 @@ void KittingTask::ChooseOpening(int obj, const Blob& target, double support_z,
     }
     if (chosen >= 0) break;
   }
-  if (chosen >= 0 && chosen_turn != 0.0) {
-    KITTWIN_LOG(kDebug, "preshape for object " << obj << ": turned " << chosen_turn * 180 / M_PI
-                                               << " deg off the principal axis");
-  }
   SetObstacles(obj);
-  KITTWIN_LOG(kDebug, "preshape for object " << obj << ": " << chosen);
+  KITTWIN_LOG(kDebug, "preshape for object " << obj << ": " << chosen << ", turned "
+                                             << chosen_turn * 180 / M_PI
+                                             << " deg off the principal axis");
   // Nothing fits: open wide and let the planner say why.
   SetOpening(chosen >= 0 ? chosen : p_.open_position);
 }

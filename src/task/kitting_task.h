@@ -53,7 +53,6 @@ struct AttemptReport {
   int plans = 0, replans = 0;  // plans made; extra ones after a failed plan or check
   int grasps = 0;              // closings of the gripper on this object
   int corrections = 0;         // closed-loop re-placements
-  int escapes = 0;             // straight-up moves out of a start the perceived scene blocked
   std::optional<Eigen::Vector2d> slip_measured_W;  // centroid shift of the last release, W xy
   double place_rotation_rad = 0;                   // ICP rotation applied
   Eigen::Vector2d place_target_W = Eigen::Vector2d::Zero();  // where the tool released
@@ -123,6 +122,9 @@ class KittingTask {
   /// When the perceived scene says the hand's current pose collides: straight up to the transit
   /// height with the scene set aside (the way it came down). False when that is not possible.
   bool Escape(AttemptReport* a);
+  /// A straight line with the perceived scene set aside for it (then restored): Escape's, and a
+  /// lift from a start the scene blocks.
+  MotionPlan PlanLineSceneAside(const robot::JointVector& q, const Pose& X_WF);
 
   const CellDescription& cell_;
   StrategyParams p_;

@@ -21,14 +21,6 @@ namespace {
 #define MN _mm512_min_epu16
 #define MX _mm512_max_epu16
 #include "vision/median5_rows.inc"
-#undef KITTWIN_M5_NAME
-#undef KITTWIN_M5_TARGET
-#undef KITTWIN_M5_VEC
-#undef KITTWIN_M5_LANES
-#undef KITTWIN_M5_LOAD
-#undef KITTWIN_M5_STORE
-#undef MN
-#undef MX
 
 #define KITTWIN_M5_NAME Rows256
 #define KITTWIN_M5_TARGET "avx2"
@@ -39,14 +31,6 @@ namespace {
 #define MN _mm256_min_epu16
 #define MX _mm256_max_epu16
 #include "vision/median5_rows.inc"
-#undef KITTWIN_M5_NAME
-#undef KITTWIN_M5_TARGET
-#undef KITTWIN_M5_VEC
-#undef KITTWIN_M5_LANES
-#undef KITTWIN_M5_LOAD
-#undef KITTWIN_M5_STORE
-#undef MN
-#undef MX
 
 using RowsFn = void (*)(const cv::Mat1w&, cv::Mat1w&, int, int, uint16_t*);
 

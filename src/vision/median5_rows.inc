@@ -66,3 +66,13 @@ __attribute__((target(KITTWIN_M5_TARGET))) void KITTWIN_M5_NAME(const cv::Mat1w&
     }
   }
 }
+
+// Each inclusion defines its own set of these.
+#undef KITTWIN_M5_NAME
+#undef KITTWIN_M5_TARGET
+#undef KITTWIN_M5_VEC
+#undef KITTWIN_M5_LANES
+#undef KITTWIN_M5_LOAD
+#undef KITTWIN_M5_STORE
+#undef MN
+#undef MX

@@ -45,13 +45,19 @@ Pipeline::Pipeline(VisionParams p) : p_(std::move(p)) {}
 
 namespace {
 
+// KITTWIN_VISION_DUMP_DIR, or null when unset or empty.
+const char* DumpDir() {
+  static const char* dir = std::getenv("KITTWIN_VISION_DUMP_DIR");
+  return dir && *dir ? dir : nullptr;
+}
+
 // KITTWIN_VISION_DUMP_DIR=DIR: every frame Detect sees is written to DIR/NNNN_<view>/
 // (depth.png, camera.json, detections.txt), so a frame seen inside the task can be replayed
 // with `kittwin vision`.
 void DumpFrame(const PosedFrame& frame, const std::vector<ViewKind>& views,
                const DetectionResult& r) {
-  static const char* dir = std::getenv("KITTWIN_VISION_DUMP_DIR");
-  if (!dir || !*dir) return;
+  const char* dir = DumpDir();
+  if (!dir) return;
   static std::atomic<int> counter{0};
   char name[64];
   std::snprintf(name, sizeof(name), "%04d_%s", counter++,
@@ -172,8 +178,7 @@ IcpResult Pipeline::HoleRotation(const Detection& object, const Detection& hole,
     debug->Save("icp_" + std::to_string(object.id) + "_" + std::to_string(hole.id), DrawIcp(r));
   }
   // KITTWIN_VISION_DUMP_DIR: every ICP the caller asks for is drawn there too.
-  static const char* dir = std::getenv("KITTWIN_VISION_DUMP_DIR");
-  if (dir && *dir) {
+  if (const char* dir = DumpDir()) {
     static std::atomic<int> counter{0};
     char name[64];
     std::snprintf(name, sizeof(name), "icp_%04d_%d_%d", counter++, object.id, hole.id);

@@ -121,9 +121,11 @@ void SimGripper::Servo(double /*t*/) {
         if (!F.opening && options_.smooth_opening) {
           F.opening = true;
           F.open_g0 = F.g;
-          const auto table = Targets(Finger{F.joint, F.link, F.g});
+          const robot::FingerAngles table =
+              robot::FingerAnglesAt(robot::EffectivePosition(F.g, ToRobot(mode_)));
+          const double free[3] = {table.proximal, table.middle, table.distal};
           for (int k = 0; k < 3; ++k) {
-            F.open_offset[k] = world_.JointPosition(F.joint[k]) - table[k];
+            F.open_offset[k] = world_.JointPosition(F.joint[k]) - free[k];
           }
         }
         F.locked = {false, false, false};
