@@ -477,8 +477,12 @@ void World::Impl::BuildRobot(const robot::RobotModel& arm, const robot::RobotMod
     col->setCollisionShape(compound.get());
     shapes.push_back(std::move(compound));
     ConfigureBody(col.get(), l.gripper ? options.finger_friction : options.robot_friction);
-    // Finger pads touch over a patch, not a point: torsional friction about the contact normal
-    // (Bullet multiplies it with the part's spinning friction of 1).
+    // Finger pads touch over a patch, not a point: torsional friction about the contact normal.
+    // Bullet 3.24 combines spinning0 x mu1 + spinning1 x mu0, so a pad (0.01, mu 2.0) on a part
+    // (1.0, mu 0.5) limits the torque at 2.005 m x the normal force: turning about the normal is
+    // in effect locked. An honest pad radius (mu0 mu1 x 0.01-0.05 m, through Bullet's combine
+    // callback) and rolling friction on the pads were measured and held worse (No.2 turned
+    // 12-20 degrees in the carry test), so this is kept; docs/architecture.md has the figures.
     if (l.gripper) col->setSpinningFriction(options.finger_spinning_friction_m);
     col->setUserIndex(static_cast<int>(&l - links.data()));
     l.collider = col.get();
@@ -605,7 +609,7 @@ World::World(const scene::Scene& scene, const scene::Layout& layout, const robot
     info.m_angularDamping = 0.0;
     auto body = std::make_unique<btRigidBody>(info);
     I.ConfigureBody(body.get(), spec.friction);
-    body->setSpinningFriction(1.0);  // a factor: the finger pads carry the patch radius
+    body->setSpinningFriction(1.0);  // x the pads' mu 2.0: see the finger colliders above
     body->setUserIndex(i);
     body->setSleepingThresholds(0.002, 0.02);  // 2 mm/s, ~1 deg/s for 2 s: really at rest
     if (!options.allow_sleep) body->setActivationState(DISABLE_DEACTIVATION);

@@ -35,7 +35,9 @@ struct WorldOptions {
   double friction_erp = 0.2;     // physics.friction_erp
   double cfm = 0.0;              // physics.cfm
   double finger_friction = 2.0;  // physics.finger_friction (Bullet multiplies: 2.0 x PLA 0.5 = 1.0)
-  double finger_spinning_friction_m = 0.01;  // physics.finger_spinning_friction_m: pad radius
+  /// physics.finger_spinning_friction_m. Bullet adds pad x part mu (0.005) to the part's 1.0 x
+  /// finger_friction, so the pads' torsional friction is in effect unlimited (world.cc).
+  double finger_spinning_friction_m = 0.01;
   double table_friction = 0.6;               // physics.table_friction
   double box_friction = 0.6;                 // physics.box_friction
   double robot_friction = 0.5;               // physics.robot_friction (arm links)

@@ -198,9 +198,12 @@ GraspResult GraspAndCarry(const scene::Scene& s, int i) {
   if (getenv("KITTWIN_DEBUG_GRASP")) {
     const Pose X = rig.Tool().inverse() * w.TruePartPose(i);
     const Eigen::Vector3d d = (X.translation() - X_TP1.translation()) * 1e3;
-    std::printf("  after lift: slip (%.2f %.2f %.2f) %.3f mm %.3f deg\n", d.x(), d.y(), d.z(),
-                (X.translation() - X_TP1.translation()).norm() * 1e3,
-                AngleBetween(X.linear(), X_TP1.linear()) * 180 / M_PI);
+    const Eigen::AngleAxisd aa(X_TP1.linear().transpose() * X.linear());
+    std::printf("  after lift: slip (%.2f %.2f %.2f) %.3f mm %.3f deg about T (%.2f %.2f %.2f)\n",
+                d.x(), d.y(), d.z(), (X.translation() - X_TP1.translation()).norm() * 1e3,
+                AngleBetween(X.linear(), X_TP1.linear()) * 180 / M_PI,
+                (X_TP1.linear() * aa.axis()).x(), (X_TP1.linear() * aa.axis()).y(),
+                (X_TP1.linear() * aa.axis()).z());
   }
   Pose X_carry = X_lift;
   X_carry.translation() += 0.5 * Eigen::Vector3d(-std::sin(0.0), 1.0, 0.0);
