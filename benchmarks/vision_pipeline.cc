@@ -99,9 +99,10 @@ void BM_OverviewsDetectMatchAndIcp(benchmark::State& st) {
     const auto o = p.Detect(F().objects, ViewKind::kObjects).detections;
     const auto h = p.Detect(F().holes, ViewKind::kHoles, nullptr, 100).detections;
     const auto m = p.Match(o, h, MatchMode::kGlobal);
-    for (const auto& mt : m.matches) {
-      benchmark::DoNotOptimize(p.HoleRotation(o[mt.object], h[mt.hole - 100], mode));
-    }
+    // As `kittwin vision` runs them: every match's ICP at once, over OpenCV's threads.
+    std::vector<std::pair<const Detection*, const Detection*>> pairs;
+    for (const auto& mt : m.matches) pairs.emplace_back(&o[mt.object], &h[mt.hole - 100]);
+    benchmark::DoNotOptimize(p.HoleRotations(pairs, mode));
   }
   st.SetLabel(std::string("7 x ICP ") + ToString(mode));
 }

@@ -74,16 +74,27 @@ int RunVision(const VisionOptions& o) {
   j["contours"] = nlohmann::json::array();
   for (const auto& d : found.detections) j["contours"].push_back(ToJson(d));
   j["matches"] = nlohmann::json::array();
-  for (const auto& mt : m.matches) {
-    nlohmann::json e{{"object", mt.object}, {"hole", mt.hole}, {"cost", mt.cost}};
+  // Every match's ICP at once (spread over the cores), then the entries in match order.
+  std::vector<std::pair<const vision::Detection*, const vision::Detection*>> pairs;
+  std::vector<int> pair_of(m.matches.size(), -1);
+  for (size_t k = 0; k < m.matches.size(); ++k) {
     const vision::Detection* od = nullptr;
     const vision::Detection* hd = nullptr;
     for (const auto& d : objects)
-      if (d.id == mt.object) od = &d;
+      if (d.id == m.matches[k].object) od = &d;
     for (const auto& d : holes)
-      if (d.id == mt.hole) hd = &d;
+      if (d.id == m.matches[k].hole) hd = &d;
     if (od && hd) {
-      const vision::IcpResult r = pipe.HoleRotation(*od, *hd, params.icp_mode, sink.get());
+      pair_of[k] = static_cast<int>(pairs.size());
+      pairs.emplace_back(od, hd);
+    }
+  }
+  const std::vector<vision::IcpResult> icp = pipe.HoleRotations(pairs, params.icp_mode, sink.get());
+  for (size_t k = 0; k < m.matches.size(); ++k) {
+    const auto& mt = m.matches[k];
+    nlohmann::json e{{"object", mt.object}, {"hole", mt.hole}, {"cost", mt.cost}};
+    if (pair_of[k] >= 0) {
+      const vision::IcpResult& r = icp[pair_of[k]];
       e["rotation_rad"] = r.angle_rad;
       e["icp_rms_m"] = r.rms_m;
       e["symmetric"] = r.symmetric;

@@ -316,9 +316,9 @@ Run RunIcp(const std::vector<Eigen::Vector2d>& src, const NearestGrid& g, double
 // outline, linearised along the normal at its nearest point: point-to-line ICP). It has the same
 // fixed points as RunIcp, reached in a few iterations instead of a slow tangential creep; the
 // robust mode's starts lie near their minimum already (sweep minima, PCA). Stops when an
-// iteration turns less than tol and moves less than a micrometre.
+// iteration turns less than tol and moves less than tol_m (10 micrometres by default).
 Run RunPointToLine(const std::vector<Eigen::Vector2d>& src, const NearestGrid& g, double angle0,
-                   const Eigen::Vector2d& t0, int max_iterations, double tol,
+                   const Eigen::Vector2d& t0, int max_iterations, double tol, double tol_m,
                    std::vector<Eigen::Vector2d>& moved) {
   Run r;
   r.angle = angle0;
@@ -356,7 +356,7 @@ Run RunPointToLine(const std::vector<Eigen::Vector2d>& src, const NearestGrid& g
     r.angle = WrapPi(r.angle + da);
     r.t = dR * (r.t - c) + c + dt;
     r.iterations = it + 1;
-    if (std::abs(da) < tol && dt.norm() < 1e-6) break;
+    if (std::abs(da) < tol && dt.norm() < tol_m) break;
   }
   r.rms = Rms(src, g, Rot(r.angle), r.t);
   return r;
@@ -376,6 +376,8 @@ Icp::Params Icp::Params::Read(const ParamSet& s) {
   Params p;
   p.max_iterations = s.Int("icp_max_iterations", p.max_iterations, 1, 10000);
   p.tolerance_rad = s.Double("icp_tolerance_rad", p.tolerance_rad, 0.0, 1.0);
+  p.line_tolerance_rad = s.Double("icp_line_tolerance_rad", p.line_tolerance_rad, 0.0, 1.0);
+  p.line_tolerance_m = s.Double("icp_line_tolerance_m", p.line_tolerance_m, 0.0, 0.01);
   p.sample_step_m = s.Double("icp_sample_step_m", p.sample_step_m, 1e-5, 0.1);
   p.sweep_steps = s.Int("icp_sweep_steps", p.sweep_steps, 4, 3600);
   p.robust_starts = s.Int("icp_robust_starts", p.robust_starts, 1, 100);
@@ -491,11 +493,16 @@ IcpResult Icp::Align(const std::vector<Eigen::Vector2d>& object_W,
   for (auto& p : tgt) p -= ct;
   const NearestGrid grid(tgt, std::max(0.5 * p_.sample_step_m, 2e-4));
 
-  // The fit error over a sweep of angles (centroids aligned): its spread tells symmetry.
+  // The fit error over a sweep of angles (centroids aligned): its spread tells symmetry. The
+  // sweep only ranks angles and gives the spread, so it uses every third source point (points
+  // 3 mm apart); the runs from its minima use every point.
+  thread_local std::vector<Eigen::Vector2d> sweep_src;
+  sweep_src.clear();
+  for (size_t i = 0; i < src.size(); i += 3) sweep_src.push_back(src[i]);
   std::vector<double> sweep(p_.sweep_steps);
   double lo = std::numeric_limits<double>::infinity(), hi = 0;
   for (int k = 0; k < p_.sweep_steps; ++k) {
-    sweep[k] = Rms(src, grid, Rot(2 * M_PI * k / p_.sweep_steps), Eigen::Vector2d::Zero());
+    sweep[k] = Rms(sweep_src, grid, Rot(2 * M_PI * k / p_.sweep_steps), Eigen::Vector2d::Zero());
     lo = std::min(lo, sweep[k]);
     hi = std::max(hi, sweep[k]);
   }
@@ -536,12 +543,19 @@ IcpResult Icp::Align(const std::vector<Eigen::Vector2d>& object_W,
   const double tie_m = 0.05 * p_.symmetric_tol_m + 1e-5;
   std::vector<Eigen::Vector2d> moved, near;
   Run best;
-  for (double a0 : starts) {
+  // A start within half a sweep step of one already run lies in the same basin (a PCA start
+  // next to a sweep minimum): it is skipped.
+  const double same_start = M_PI / p_.sweep_steps;
+  for (size_t i = 0; i < starts.size(); ++i) {
+    const double a0 = starts[i];
+    bool seen = false;
+    for (size_t j = 0; j < i; ++j) seen = seen || std::abs(WrapPi(a0 - starts[j])) < same_start;
+    if (seen) continue;
     const Run r = mode == IcpMode::kPaper
                       ? RunIcp(src, grid, a0, Eigen::Vector2d::Zero(), p_.max_iterations,
                                p_.tolerance_rad, moved, near)
                       : RunPointToLine(src, grid, a0, Eigen::Vector2d::Zero(), p_.max_iterations,
-                                       p_.tolerance_rad, moved);
+                                       p_.line_tolerance_rad, p_.line_tolerance_m, moved);
     ++res.starts;
     const bool better = r.rms < best.rms - tie_m ||
                         (r.rms < best.rms + tie_m && std::abs(r.angle) < std::abs(best.angle));

@@ -40,14 +40,17 @@ class Icp {
  public:
   struct Params {
     int max_iterations = 60;
-    double tolerance_rad = 1e-6;   // stop when an iteration turns less than this
+    double tolerance_rad = 1e-6;   // paper: stop when an iteration turns less than this
+    double line_tolerance_rad = 1e-5;  // robust (point-to-line): stop when an iteration turns
+    double line_tolerance_m = 1e-5;    // less than this and moves less than this
     double sample_step_m = 0.001;
     int sweep_steps = 72;          // angles tried by the robust sweep and the symmetry test
     int robust_starts = 4;         // sweep minima refined by robust mode
     double symmetric_tol_m = 0.0003;
     double grow_m = 0.00225;       // robust mode: the object's outline grown by this first
-    /// Declared keys: icp_max_iterations, icp_tolerance_rad, icp_sample_step_m,
-    /// icp_sweep_steps, icp_robust_starts, icp_symmetric_tol_m, icp_grow_m.
+    /// Declared keys: icp_max_iterations, icp_tolerance_rad, icp_line_tolerance_rad,
+    /// icp_line_tolerance_m, icp_sample_step_m, icp_sweep_steps, icp_robust_starts,
+    /// icp_symmetric_tol_m, icp_grow_m.
     static Params Read(const ParamSet& p);
   };
 

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "common/error.h"
@@ -174,6 +175,27 @@ Axis Pipeline::PrincipalAxis(const Detection& d) const {
 IcpResult Pipeline::HoleRotation(const Detection& object, const Detection& hole, IcpMode mode,
                                  DebugSink* debug) const {
   IcpResult r = Icp(p_.icp).Align(PlanarOutline(object), PlanarOutline(hole), mode);
+  DrawHoleRotation(object, hole, r, debug);
+  return r;
+}
+
+std::vector<IcpResult> Pipeline::HoleRotations(
+    const std::vector<std::pair<const Detection*, const Detection*>>& pairs, IcpMode mode,
+    DebugSink* debug) const {
+  std::vector<IcpResult> out(pairs.size());
+  const Icp icp(p_.icp);
+  cv::parallel_for_(cv::Range(0, static_cast<int>(pairs.size())), [&](const cv::Range& range) {
+    for (int i = range.start; i < range.end; ++i) {
+      out[i] = icp.Align(PlanarOutline(*pairs[i].first), PlanarOutline(*pairs[i].second), mode);
+    }
+  });
+  for (size_t i = 0; i < pairs.size(); ++i)
+    DrawHoleRotation(*pairs[i].first, *pairs[i].second, out[i], debug);
+  return out;
+}
+
+void Pipeline::DrawHoleRotation(const Detection& object, const Detection& hole,
+                                const IcpResult& r, DebugSink* debug) const {
   if (debug) {
     debug->Save("icp_" + std::to_string(object.id) + "_" + std::to_string(hole.id), DrawIcp(r));
   }
@@ -184,7 +206,6 @@ IcpResult Pipeline::HoleRotation(const Detection& object, const Detection& hole,
     std::snprintf(name, sizeof(name), "icp_%04d_%d_%d", counter++, object.id, hole.id);
     DebugSink(dir).Save(name, DrawIcp(r));
   }
-  return r;
 }
 
 }  // namespace kittwin::vision

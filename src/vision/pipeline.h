@@ -8,6 +8,7 @@
 // DIR/NNNN_<view>/, to replay a frame seen inside the task with `kittwin vision`.
 #pragma once
 
+#include <utility>
 #include <vector>
 
 #include "common/depth_frame.h"
@@ -71,10 +72,19 @@ class Pipeline {
   /// Rotation of `hole` relative to `object` (about W z) by ICP on their outlines.
   IcpResult HoleRotation(const Detection& object, const Detection& hole, IcpMode mode,
                          DebugSink* debug = nullptr) const;
+  /// HoleRotation of every (object, hole) pair, the pairs spread over OpenCV's threads (ICP
+  /// keeps its scratch per thread; each pair's result is the same as alone). The pictures are
+  /// drawn afterwards, in pair order.
+  std::vector<IcpResult> HoleRotations(
+      const std::vector<std::pair<const Detection*, const Detection*>>& pairs, IcpMode mode,
+      DebugSink* debug = nullptr) const;
 
   const VisionParams& params() const { return p_; }
 
  private:
+  // The pictures of one ICP (the debug sink's and KITTWIN_VISION_DUMP_DIR's).
+  void DrawHoleRotation(const Detection& object, const Detection& hole, const IcpResult& r,
+                        DebugSink* debug) const;
   DetectionResult DetectViews(const PosedFrame& frame, const std::vector<ViewKind>& views,
                               DebugSink* debug, int first_id) const;
   VisionParams p_;

@@ -128,6 +128,12 @@ struct GraspResult {
 // How far (m) the gripper's phalanges reach beyond the tool point along the tool axis over the
 // whole no-contact closing motion (p = 0..255): the task's own figure (robot/gripper_geometry.h).
 // KITTWIN_GRASP_MODE=pinch|wide measures the slips in another mode (default basic).
+// KITTWIN_GRASP_FORCE=0..255 (default 128) for measuring the slip at other grip forces.
+uint8_t GraspForce() {
+  const char* f = getenv("KITTWIN_GRASP_FORCE");
+  return f ? static_cast<uint8_t>(std::clamp(std::atoi(f), 0, 255)) : 128;
+}
+
 GripperMode GraspMode() {
   const char* m = getenv("KITTWIN_GRASP_MODE");
   if (!m) return GripperMode::kBasic;
@@ -171,7 +177,7 @@ GraspResult GraspAndCarry(const scene::Scene& s, int i) {
     return r;
   }
   const Pose X_WP0 = w.TruePartPose(i);
-  g.Command(255, 128, 128);
+  g.Command(255, 128, GraspForce());
   r.status = g.WaitForMotion(5.0);
   rig.cell->clock().Sleep(0.3);
   if (getenv("KITTWIN_DEBUG_GRASP")) {

@@ -20,7 +20,7 @@ cases:
     iterations: 3
     seed: 2016
     min_matching: 0.95          # measured 21/21 = 1.00
-    min_overall: 0.80           # measured 19/21 = 0.90
+    min_overall: 0.80           # measured 18/21 = 0.86 (19/21 before ICP's session-4 speed-up)
     max_planner_failures: 2     # measured 0 of 21
   - name: other_parts_improved  # not the paper's parts: the system is object agnostic
     scene: tests/scenes/other_parts.yaml
@@ -28,5 +28,5 @@ cases:
     iterations: 2
     seed: 11                    # the scene's own seed
     min_matching: 0.90          # measured 10/10 = 1.00
-    min_overall: 0.50           # measured 7/10 = 0.70
-    max_planner_failures: 2     # measured 0 of 10
+    min_overall: 0.50           # measured 8/9 = 0.89 (7/10 before ICP's session-4 speed-up)
+    max_planner_failures: 2     # measured 1 of 10 (0 before)

@@ -137,6 +137,34 @@ TEST(PipelineTest, OverviewsDetectAndMatchAcrossRandomLayouts) {
   EXPECT_GE(global_ok, 0.99 * total);
 }
 
+// The ICPs of all matches at once (over OpenCV's threads, as `kittwin vision` runs them) give
+// what each gives alone, in both modes, bit for bit.
+TEST(PipelineTest, HoleRotationsOfAllMatchesEqualEachAlone) {
+  const auto parts = PaperLikeParts();
+  const Pipeline pipe;
+  for (int it = 0; it < 2; ++it) {
+    const Frames f = MakeFrames(parts, it);
+    const auto objects = pipe.Detect(f.objects, ViewKind::kObjects).detections;
+    const auto holes = pipe.Detect(f.holes, ViewKind::kHoles, nullptr, 100).detections;
+    const auto m = pipe.Match(objects, holes, MatchMode::kGlobal);
+    std::vector<std::pair<const Detection*, const Detection*>> pairs;
+    for (const auto& mt : m.matches) pairs.emplace_back(&objects[mt.object], &holes[mt.hole - 100]);
+    ASSERT_EQ(pairs.size(), parts.size());
+    for (IcpMode mode : {IcpMode::kPaper, IcpMode::kRobust}) {
+      const std::vector<IcpResult> all = pipe.HoleRotations(pairs, mode);
+      ASSERT_EQ(all.size(), pairs.size());
+      for (size_t i = 0; i < pairs.size(); ++i) {
+        const IcpResult one = pipe.HoleRotation(*pairs[i].first, *pairs[i].second, mode);
+        EXPECT_EQ(all[i].angle_rad, one.angle_rad) << "layout " << it << " pair " << i;
+        EXPECT_EQ(all[i].rms_m, one.rms_m) << "layout " << it << " pair " << i;
+        EXPECT_EQ(all[i].translation, one.translation) << "layout " << it << " pair " << i;
+        EXPECT_EQ(all[i].symmetric, one.symmetric) << "layout " << it << " pair " << i;
+      }
+    }
+  }
+  EXPECT_TRUE(pipe.HoleRotations({}, IcpMode::kRobust).empty());
+}
+
 TEST(PipelineTest, CloseTopViewCentroidAxisAndRotation) {
   const auto parts = PaperLikeParts();
   const Pipeline pipe;
