@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <opencv2/imgproc.hpp>
 
 #include "vision/pca.h"
@@ -79,10 +80,12 @@ cv::Mat DrawMatches(const cv::Mat& obj_img, const std::vector<Detection>& object
     cv::polylines(canvas, std::vector<std::vector<cv::Point>>{hc}, true, col, 2);
     const cv::Point co(cvRound(o->centroid_px.x), cvRound(o->centroid_px.y));
     const cv::Point ch = cv::Point(cvRound(h->centroid_px.x), cvRound(h->centroid_px.y)) + hole_shift;
-    cv::putText(canvas, "o" + std::to_string(o->id), co + cv::Point(4, -4), cv::FONT_HERSHEY_PLAIN,
-                1.0, col, 1);
-    cv::putText(canvas, "h" + std::to_string(h->id), ch + cv::Point(4, -4), cv::FONT_HERSHEY_PLAIN,
-                1.0, col, 1);
+    // Labels by snprintf: "o" + std::to_string() trips GCC 12's false -Wrestrict (PR 105329).
+    char label[24];
+    std::snprintf(label, sizeof(label), "o%d", o->id);
+    cv::putText(canvas, label, co + cv::Point(4, -4), cv::FONT_HERSHEY_PLAIN, 1.0, col, 1);
+    std::snprintf(label, sizeof(label), "h%d", h->id);
+    cv::putText(canvas, label, ch + cv::Point(4, -4), cv::FONT_HERSHEY_PLAIN, 1.0, col, 1);
     if (same_image) cv::line(canvas, co, ch, col, 1);
   }
   return canvas;

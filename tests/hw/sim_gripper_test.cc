@@ -215,6 +215,45 @@ GraspResult GraspAndCarry(const scene::Scene& s, int i) {
   X_carry.translation() += 0.5 * Eigen::Vector3d(-std::sin(0.0), 1.0, 0.0);
   if (!rig.MoveTo(X_carry, 1.0, kCarryAccel).ok()) return r;
   rig.cell->clock().Sleep(0.5);
+  if (const char* turn = getenv("KITTWIN_WRIST_TURN_DEG")) {
+    // KITTWIN_WRIST_TURN_DEG (diagnostic): after the carry, turn the wrist (joint 6) in place as
+    // the task does before a place, with a trapezoidal profile (KITTWIN_WRIST_V rad/s,
+    // KITTWIN_WRIST_A rad/s^2; URScript movej's 1.05 and 1.4 by default), and print the slip.
+    const double d = atof(turn) * M_PI / 180;
+    const double vmax = getenv("KITTWIN_WRIST_V") ? atof(getenv("KITTWIN_WRIST_V")) : 1.05;
+    const double amax = getenv("KITTWIN_WRIST_A") ? atof(getenv("KITTWIN_WRIST_A")) : 1.4;
+    const double ta = std::min(vmax / amax, std::sqrt(std::abs(d) / amax));
+    const double v = amax * ta, T = 2 * ta + (std::abs(d) - amax * ta * ta) / v;
+    const robot::JointVector q0 = rig.cell->arm().JointPositions();
+    auto fingers = [&] {
+      std::string o;
+      for (int j : w.gripper_joints()) o += std::to_string(w.JointPosition(j)).substr(0, 6) + " ";
+      return o;
+    };
+    std::printf("  fingers before the turn: %s\n", fingers().c_str());
+    robot::JointTrajectory tr;
+    for (double t = 0; t <= T + 1e-9; t += 0.008) {
+      double sd, vd;
+      if (t < ta) sd = 0.5 * amax * t * t, vd = amax * t;
+      else if (t > T - ta) sd = std::abs(d) - 0.5 * amax * (T - t) * (T - t), vd = amax * (T - t);
+      else sd = 0.5 * amax * ta * ta + v * (t - ta), vd = v;
+      robot::JointVector q = q0, qd = robot::JointVector::Zero();
+      q[5] += std::copysign(sd, d);
+      qd[5] = std::copysign(vd, d);
+      tr.t_s.push_back(t);
+      tr.q.push_back(q);
+      tr.qd.push_back(qd);
+    }
+    if (!rig.cell->arm().Execute(tr).ok()) return r;
+    std::printf("  fingers after the turn:  %s\n", fingers().c_str());
+    rig.cell->clock().Sleep(0.5);
+    const Pose X = rig.Tool().inverse() * w.TruePartPose(i);
+    const Eigen::AngleAxisd aa(X_TP1.linear().transpose() * X.linear());
+    const Eigen::Vector3d ax = X_TP1.linear() * aa.axis();
+    std::printf("  after the wrist turn: %.3f mm %.3f deg about T (%.2f %.2f %.2f)\n",
+                (X.translation() - X_TP1.translation()).norm() * 1e3, aa.angle() * 180 / M_PI,
+                ax.x(), ax.y(), ax.z());
+  }
   const Pose X_TP2 = rig.Tool().inverse() * w.TruePartPose(i);
   r.carry_mm = (X_TP2.translation() - X_TP1.translation()).norm() * 1e3;
   r.carry_deg = AngleBetween(X_TP1.linear(), X_TP2.linear()) * 180 / M_PI;
