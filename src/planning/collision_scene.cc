@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "common/log.h"
 #include "geometry/polygon_ops.h"
 
 namespace kittwin::planning {
@@ -185,7 +186,17 @@ std::unique_ptr<Impl::Object> ExtrudedObject(const ExtrudedObstacle& e, const Po
   auto o = std::make_unique<Impl::Object>();
   o->name = e.name;
   o->kind = kind;
-  const std::vector<geometry::Ring> pieces = geometry::ConvexPieces(e.outline);
+  // A perceived outline can cross itself (a thin neck of a contour traced at pixel size): it has
+  // no convex decomposition, so the obstacle becomes its convex hull, which covers it (safe, a
+  // little larger) instead of failing the whole plan.
+  std::vector<geometry::Ring> pieces;
+  try {
+    pieces = geometry::ConvexPieces(e.outline);
+  } catch (const InputError& err) {
+    KITTWIN_LOG(kWarn, "planning obstacle '" << e.name << "': " << err.what()
+                                                << "; its convex hull stands in for it");
+    pieces = {geometry::ConvexHull(e.outline.outer)};
+  }
   auto compound = std::make_unique<btCompoundShape>(true, static_cast<int>(pieces.size()));
   const double margin = std::max(e.margin_m, 1e-4);
   for (const geometry::Ring& ring : pieces) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "geometry/polygon_ops.h"
+
 #include "common/error.h"
 #include "test_cell.h"
 
@@ -159,6 +161,32 @@ TEST(CollisionSceneTest, BadShapesAreInputErrors) {
   EXPECT_THROW(scene->AddObstacle(o), InputError);
   EXPECT_THROW(scene->AddBox({"b", Eigen::Vector3d(0, 1, 1), Pose::Identity()}), InputError);
   EXPECT_THROW(scene->SetGripperJoints({{"no_such_joint", 0.0}}), InputError);
+}
+
+// A perceived outline that crosses itself (a figure eight whose small lobe runs the other way
+// round) has no convex decomposition: the obstacle stands as its convex hull, which covers it,
+// instead of failing the plan.
+TEST(CollisionSceneTest, AnOutlineWithoutConvexPiecesBecomesItsConvexHull) {
+  TestCell cell;
+  auto scene = cell.MakeScene(false);
+  ExtrudedObstacle o;
+  o.name = "figure eight";
+  o.outline.outer = {{-0.06, -0.05}, {0.04, 0.02}, {0.05, 0.0}, {0.04, -0.02}, {-0.06, 0.05}};
+  ASSERT_THROW(geometry::ConvexPieces(o.outline), InputError);  // what the fallback is for
+  o.z_min_m = 0.0;
+  o.z_max_m = 0.25;
+  o.X_WO = TestCell::PoseAt(0.6, -0.4, 0.0);
+  ASSERT_NO_THROW(scene->AddObstacle(o));
+  // The tool over either lobe is blocked, far from it free.
+  for (const Eigen::Vector2d& d : {Eigen::Vector2d(-0.045, 0.0), Eigen::Vector2d(0.035, 0.0)}) {
+    const auto q = cell.kin.InverseNearest(
+        cell.Flange(cell.ToolDown(0.6 + d.x(), -0.4 + d.y(), 0.30, 0)), cell.home);
+    ASSERT_TRUE(q.has_value());
+    EXPECT_FALSE(scene->IsValid(*q)) << d.transpose();
+  }
+  const auto far = cell.kin.InverseNearest(cell.Flange(cell.ToolDown(0.6, 0.2, 0.30, 0)), cell.home);
+  ASSERT_TRUE(far.has_value());
+  EXPECT_TRUE(scene->IsValid(*far)) << Describe(scene->Collisions(*far));
 }
 
 TEST(CollisionSceneTest, CountsChecks) {
