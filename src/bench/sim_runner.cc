@@ -125,6 +125,7 @@ class TimedMotion : public task::Motion {
     });
   }
   void SetFingerPosition(int position) override { inner_.SetFingerPosition(position); }
+  void SetFingerMode(robot::GripperMode mode) override { inner_.SetFingerMode(mode); }
   double FingerReach(int from, int to) override { return inner_.FingerReach(from, to); }
   bool IsFree(const Pose& X_WF) override {
     return Timed(t_, [&] { return inner_.IsFree(X_WF); });

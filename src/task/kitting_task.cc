@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "common/error.h"
 #include "common/log.h"
@@ -302,6 +303,21 @@ void KittingTask::SetObstacles(int skip_object, std::optional<PerceivedObstacle>
   motion_.SetObstacles(obs);
 }
 
+hw::GripperMode KittingTask::BaseMode() const {
+  return p_.gripper_mode == "pinch"  ? hw::GripperMode::kPinch
+         : p_.gripper_mode == "wide" ? hw::GripperMode::kWide
+                                     : hw::GripperMode::kBasic;
+}
+
+void KittingTask::UseMode(hw::GripperMode mode) {
+  if (mode_ == mode) return;
+  const bool first = !mode_.has_value();
+  mode_ = mode;
+  hw_.gripper->SetMode(mode);
+  motion_.SetFingerMode(static_cast<robot::GripperMode>(mode));
+  if (!first && p_.mode_change_s > 0) hw_.clock->Sleep(p_.mode_change_s);
+}
+
 void KittingTask::Attempt(int obj, AttemptReport& a) {
   const double table_z = cell_.table_top_z();
   if (a.hole < 0) {
@@ -337,7 +353,21 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
   // approach_height_m over a part's top above it, and fingertip_clearance_m over the surface the
   // part stands on when grasping.
   Eigen::Vector2d grasp_xy = b->centroid_W;
-  double yaw_g = GraspYaw(perception_.PrincipalAngle(*b), p_.closing_axis, look_yaw);
+  const std::optional<double> axis = perception_.PrincipalAngle(*b);
+  double yaw_g = GraspYaw(axis, p_.closing_axis, look_yaw);
+  // The grasp's mode: pinch for a part seen narrower than pinch_below_width_m across its axis.
+  if (p_.pinch_below_width_m > 0) {
+    const Eigen::Vector2d across(-std::sin(axis.value_or(0.0)), std::cos(axis.value_or(0.0)));
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const Eigen::Vector2d& q : b->outline_W) {
+      lo = std::min(lo, across.dot(q));
+      hi = std::max(hi, across.dot(q));
+    }
+    const bool pinch = !b->outline_W.empty() && hi - lo < p_.pinch_below_width_m;
+    KITTWIN_LOG(kDebug, "object " << obj << " is " << (hi - lo) * 1e3 << " mm across its axis: "
+                                  << (pinch ? "pinch" : p_.gripper_mode) << " mode");
+    UseMode(pinch ? hw::GripperMode::kPinch : BaseMode());
+  }
   const double height = std::max(0.002, b->step_m);
   double top_z = b->top_z_W;
   double support_z = b->top_z_W - b->step_m;  // the table around it, as seen
@@ -546,9 +576,7 @@ TaskReport KittingTask::Run(Rng& rng, TaskObserver* observer) {
   if (!hw_.gripper->GetStatus().gACT && !hw_.gripper->Activate(5.0)) {
     throw RuntimeFailure("the gripper did not activate");
   }
-  hw_.gripper->SetMode(p_.gripper_mode == "pinch"  ? hw::GripperMode::kPinch
-                       : p_.gripper_mode == "wide" ? hw::GripperMode::kWide
-                                                   : hw::GripperMode::kBasic);
+  UseMode(BaseMode());
   Open();
 
   // Overviews of the parts' area and of the box's area.

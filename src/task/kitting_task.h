@@ -118,6 +118,10 @@ class KittingTask {
   /// Tool point height of a grasp: the closing fingertips fingertip_clearance_m over support_z.
   double GraspToolZ(double support_z) const;
   void Attempt(int object, AttemptReport& a);
+  /// Switches the gripper (and the planner's model of it) to `mode` unless it is in it: the
+  /// scissor axis moves with the hand open, mode_change_s of waiting.
+  void UseMode(hw::GripperMode mode);
+  hw::GripperMode BaseMode() const;
   void SetObstacles(int skip_object, std::optional<PerceivedObstacle> extra = std::nullopt);
   /// When the perceived scene says the hand's current pose collides: straight up to the transit
   /// height with the scene set aside (the way it came down). False when that is not possible.
@@ -136,6 +140,7 @@ class KittingTask {
   std::vector<bool> placed_;
   double reach_open_ = 0.0, reach_close_ = 0.0;  // fingers beyond the tool point (Motion)
   int opening_ = 0;                              // finger position the hand opens to
+  std::optional<hw::GripperMode> mode_;          // the gripper's mode, once set
   int contact_position_ = -1;                    // where the last close stopped (counts)
   int obstacle_skip_ = -1;                       // the last SetObstacles arguments
   std::optional<PerceivedObstacle> obstacle_extra_;

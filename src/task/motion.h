@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "common/pose.h"
+#include "robot/gripper_kinematics.h"
 #include "robot/joint_trajectory.h"
 
 namespace kittwin::task {
@@ -48,6 +49,9 @@ class Motion {
   virtual void SetHeld(const std::optional<PerceivedObstacle>& held, const Pose& X_WF) = 0;
   /// The finger position command (0 open .. 255 closed) the collision model should assume.
   virtual void SetFingerPosition(int position) = 0;
+  /// The gripper's operating mode the collision model and FingerReach should assume (the
+  /// scissor angle of fingers B and C, and every finger's path in that mode).
+  virtual void SetFingerMode(robot::GripperMode mode) = 0;
   /// How far beyond the tool point, along the tool axis, the fingers reach at any position
   /// between `from` and `to` (position counts, no contact): the task keeps the fingertips, not
   /// the tool point, clear of a part's top and of the surface it stands on.

@@ -124,7 +124,13 @@ void PlanningMotion::SetObstacles(const std::vector<PerceivedObstacle>& obstacle
 }
 
 void PlanningMotion::SetFingerPosition(int position) {
-  scene_->SetGripperJoints(robot::GripperJointsAt(position, robot::GripperMode::kBasic).Named());
+  finger_position_ = position;
+  scene_->SetGripperJoints(robot::GripperJointsAt(position, mode_).Named());
+}
+
+void PlanningMotion::SetFingerMode(robot::GripperMode mode) {
+  mode_ = mode;
+  SetFingerPosition(finger_position_);
 }
 
 bool PlanningMotion::IsFree(const Pose& X_WF) {
@@ -134,9 +140,9 @@ bool PlanningMotion::IsFree(const Pose& X_WF) {
 }
 
 double PlanningMotion::FingerReach(int from, int to) {
-  const auto key = std::make_pair(from, to);
+  const auto key = std::make_tuple(mode_, from, to);
   if (auto it = reach_.find(key); it != reach_.end()) return it->second;
-  return reach_[key] = robot::FingerEnvelopeOf(gripper_, from, to, robot::GripperMode::kBasic).reach_m;
+  return reach_[key] = robot::FingerEnvelopeOf(gripper_, from, to, mode_).reach_m;
 }
 
 void PlanningMotion::SetHeld(const std::optional<PerceivedObstacle>& held, const Pose& X_WF) {

@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "planning/cartesian.h"
@@ -33,6 +34,7 @@ class PlanningMotion : public Motion {
   void SetObstacles(const std::vector<PerceivedObstacle>& obstacles) override;
   void SetHeld(const std::optional<PerceivedObstacle>& held, const Pose& X_WF) override;
   void SetFingerPosition(int position) override;
+  void SetFingerMode(robot::GripperMode mode) override;
   double FingerReach(int from, int to) override;
   bool IsFree(const Pose& X_WF) override;
 
@@ -48,7 +50,10 @@ class PlanningMotion : public Motion {
   planning::TimingParams timing_;
   double obstacle_margin_m_ = 0.005;
   std::vector<std::string> obstacle_names_;
-  std::map<std::pair<int, int>, double> reach_;  // FingerReach by (from, to): the URDF is fixed
+  // FingerReach by (mode, from, to): the URDF is fixed.
+  std::map<std::tuple<robot::GripperMode, int, int>, double> reach_;
+  robot::GripperMode mode_ = robot::GripperMode::kBasic;
+  int finger_position_ = 0;
   bool has_held_ = false;
 };
 

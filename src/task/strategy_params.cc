@@ -59,6 +59,7 @@ StrategyParams StrategyParams::Build(const std::string& strategy, const ParamSet
     s.preshape_fingers = true;
     s.preshape_turn_step_rad = 15 * M_PI / 180;
     s.preshape_max_turn_rad = 30 * M_PI / 180;
+    s.pinch_below_width_m = 0.05;
   } else if (strategy != "paper") {
     throw InputError("option --strategy: value '" + strategy + "' must be paper or improved");
   }
@@ -96,6 +97,8 @@ StrategyParams StrategyParams::Build(const std::string& strategy, const ParamSet
   s.parts_view = Text(p, "parts_view", s.parts_view);
   s.box_view = Text(p, "box_view", s.box_view);
   s.gripper_mode = p.Choice("gripper_mode", s.gripper_mode, {"basic", "pinch", "wide"});
+  s.pinch_below_width_m = p.Double("pinch_below_width_m", s.pinch_below_width_m, 0.0, 0.5);
+  s.mode_change_s = p.Double("mode_change_s", s.mode_change_s, 0.0, 10.0);
   s.grip_speed = p.Int("grip_speed", s.grip_speed, 0, 255);
   s.grip_force = p.Int("grip_force", s.grip_force, 0, 255);
   s.open_position = p.Int("open_position", s.open_position, 0, 255);

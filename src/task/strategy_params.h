@@ -48,6 +48,11 @@ struct StrategyParams {
   std::string box_view = "box_overview";
   // --- gripper ---
   std::string gripper_mode = "basic";  // basic | pinch | wide
+  // A part seen narrower than this across its principal axis is grasped in pinch mode, the
+  // others in gripper_mode (0: always gripper_mode; improved: 50 mm). In basic mode a small part
+  // touches only the inner edges of fingers B and C and turns in the hand when the wrist turns.
+  double pinch_below_width_m = 0.0;
+  double mode_change_s = 1.0;  // wait after a mode change (the scissor axis moves)
   int grip_speed = 128, grip_force = 60, open_position = 0, close_position = 255;
   double settle_s = 0.3;           // wait after the fingers stop
   std::string closing_axis = "x";  // flange axis along which the fingers close (x: finger A)

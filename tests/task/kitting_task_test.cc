@@ -109,6 +109,37 @@ TEST(KittingTask, ImprovedStrategyGraspsAgainUntilThePartStopsMoving) {
   for (int i = 0; i < 3; ++i) EXPECT_LT(f.world.PositionError(i, i), 1e-6);
 }
 
+// improved: a part seen narrower than pinch_below_width_m across its axis is grasped in pinch
+// mode, the others in the base mode; the planner's model follows every switch, and paper never
+// switches.
+TEST(KittingTask, NarrowPartsAreGraspedInPinchMode) {
+  Fixture f;  // widths across the axis: 30, 25 and 40 mm
+  ParamSet extra;
+  extra.Set("pinch_below_width_m", "0.035");
+  const TaskReport r = f.Run("improved", 1, extra);
+  ASSERT_EQ(r.attempts.size(), 3u);
+  // Each closing of an attempt in its object's mode.
+  size_t k = 0;
+  for (const AttemptReport& a : r.attempts) {
+    ASSERT_EQ(a.status, AttemptStatus::kPlaced) << a.stage;
+    const hw::GripperMode want = a.object == 2 ? hw::GripperMode::kBasic : hw::GripperMode::kPinch;
+    for (int g = 0; g < a.grasps; ++g, ++k) {
+      ASSERT_LT(k, f.gripper.modes_at_closing.size());
+      EXPECT_EQ(f.gripper.modes_at_closing[k], want) << "object " << a.object << " grasp " << g;
+    }
+  }
+  EXPECT_EQ(k, f.gripper.modes_at_closing.size());
+  // The planner's model: basic first, then a switch whenever the mode changed.
+  ASSERT_FALSE(f.motion.finger_modes.empty());
+  EXPECT_EQ(f.motion.finger_modes.front(), robot::GripperMode::kBasic);
+  EXPECT_GE(f.motion.finger_modes.size(), 2u);
+
+  Fixture paper;
+  paper.Run("paper");
+  for (hw::GripperMode m : paper.gripper.modes_at_closing) EXPECT_EQ(m, hw::GripperMode::kBasic);
+  EXPECT_EQ(paper.motion.finger_modes.size(), 1u);
+}
+
 TEST(KittingTask, APlannerFailureEndsOneAttemptOnlyAndReplanningRecovers) {
   {
     Fixture f;

@@ -181,6 +181,7 @@ class MockGripper : public hw::Gripper {
  public:
   explicit MockGripper(FakeWorld& w) : w_(w) {}
   int closings = 0;
+  std::vector<hw::GripperMode> modes_at_closing;
 
  protected:
   bool DoActivate(double) override {
@@ -194,6 +195,7 @@ class MockGripper : public hw::Gripper {
   hw::GripperStatus DoWaitForMotion(double) override {
     if (target_ > 200) {  // a closing command (opening and pre-shaping are below)
       ++closings;
+      modes_at_closing.push_back(static_cast<hw::GripperMode>(st_.gMOD));
       const bool held = w_.Close();
       for (int i = 0; i < 3; ++i) st_.gDT[i] = held ? 2 : 3;
       st_.gSTA = held ? 2 : 3;
@@ -348,9 +350,11 @@ class MockMotion : public Motion {
     held = h.has_value();
   }
   void SetFingerPosition(int position) override { finger_positions.push_back(position); }
+  void SetFingerMode(robot::GripperMode mode) override { finger_modes.push_back(mode); }
   double FingerReach(int, int) override { return 0.0; }  // the fake's fingers end at the tool point
   bool IsFree(const Pose&) override { return true; }
   std::vector<int> finger_positions;
+  std::vector<robot::GripperMode> finger_modes;
 
  private:
   MotionPlan Plan(const robot::JointVector& q, const Pose& X_WF) {
