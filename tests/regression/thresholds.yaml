@@ -3,7 +3,8 @@
 # deterministic (same scene, seed and build give the same summary.json), so a floor below the
 # measured value only leaves room for honest changes of behaviour; raise a floor when a change
 # raises the rate. Measured values (2026-12-13, worm-gear fingers, smooth opening, fixed-pose
-# re-grasp, 4 corrections, pinch mode for narrow parts) are in the comments; see
+# re-grasp, 4 corrections, pinch mode for narrow parts, joints at 2 rad/s and 3 rad/s^2) are in
+# the comments; see
 # docs/benchmark.md "## The regression gate" for how to update them.
 cases:
   - name: paper_cell_paper
@@ -12,16 +13,16 @@ cases:
     iterations: 3
     seed: 2016
     min_matching: 0.95          # measured 21/21 = 1.00
-    min_overall: 0.30           # measured 4/9 = 0.44 (planner failures left out, as the paper)
-    max_planner_failures: 14    # measured 12 of 21 (the open hand meets a neighbour)
+    min_overall: 0.35           # measured 6/10 = 0.60 (50 iterations: 99/221 = 0.45; planner failures left out, as the paper)
+    max_planner_failures: 14    # measured 11 of 21 (the open hand meets a neighbour)
   - name: paper_cell_improved
     scene: scenes/paper_cell.yaml
     strategy: improved
     iterations: 6               # 3 were too few: the same seed gave 14/20 to 19/21 with changes
     seed: 2016                  #   that the 50-iteration run rates alike (78.1 % and 78.6 %)
     min_matching: 0.95          # measured 42/42 = 1.00
-    min_overall: 0.70           # measured 32/41 = 0.78 (50 iterations: 272/346 = 0.786)
-    max_planner_failures: 3     # measured 1 of 42
+    min_overall: 0.75           # measured 37/42 = 0.88 (50 iterations: 276/344 = 0.80)
+    max_planner_failures: 3     # measured 0 of 42
   - name: other_parts_improved  # not the paper's parts: the system is object agnostic
     scene: tests/scenes/other_parts.yaml
     strategy: improved
