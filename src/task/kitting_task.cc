@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "common/error.h"
 #include "common/log.h"
@@ -315,6 +314,7 @@ void KittingTask::UseMode(hw::GripperMode mode) {
   mode_ = mode;
   hw_.gripper->SetMode(mode);
   motion_.SetFingerMode(static_cast<robot::GripperMode>(mode));
+  SetOpening(opening_);  // the reaches of the same opening in the new mode
   if (!first && p_.mode_change_s > 0) hw_.clock->Sleep(p_.mode_change_s);
 }
 
@@ -357,14 +357,9 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
   double yaw_g = GraspYaw(axis, p_.closing_axis, look_yaw);
   // The grasp's mode: pinch for a part seen narrower than pinch_below_width_m across its axis.
   if (p_.pinch_below_width_m > 0) {
-    const Eigen::Vector2d across(-std::sin(axis.value_or(0.0)), std::cos(axis.value_or(0.0)));
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (const Eigen::Vector2d& q : b->outline_W) {
-      lo = std::min(lo, across.dot(q));
-      hi = std::max(hi, across.dot(q));
-    }
-    const bool pinch = !b->outline_W.empty() && hi - lo < p_.pinch_below_width_m;
-    KITTWIN_LOG(kDebug, "object " << obj << " is " << (hi - lo) * 1e3 << " mm across its axis: "
+    const double width = WidthAcross(b->outline_W, axis.value_or(0.0));
+    const bool pinch = !b->outline_W.empty() && width < p_.pinch_below_width_m;
+    KITTWIN_LOG(kDebug, "object " << obj << " is " << width * 1e3 << " mm across its axis: "
                                   << (pinch ? "pinch" : p_.gripper_mode) << " mode");
     UseMode(pinch ? hw::GripperMode::kPinch : BaseMode());
   }

@@ -67,6 +67,17 @@ std::vector<Eigen::Vector2d> ConvexHull(std::vector<Eigen::Vector2d> p) {
   return h;
 }
 
+double WidthAcross(const std::vector<Eigen::Vector2d>& outline, double axis_rad) {
+  if (outline.empty()) return 0.0;
+  const Eigen::Vector2d across(-std::sin(axis_rad), std::cos(axis_rad));
+  double lo = across.dot(outline[0]), hi = lo;
+  for (const Eigen::Vector2d& q : outline) {
+    lo = std::min(lo, across.dot(q));
+    hi = std::max(hi, across.dot(q));
+  }
+  return hi - lo;
+}
+
 std::vector<Eigen::Vector2d> Grow(const std::vector<Eigen::Vector2d>& hull, double margin_m) {
   if (hull.size() < 3) return hull;
   std::vector<Eigen::Vector2d> out;

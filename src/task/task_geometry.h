@@ -41,6 +41,10 @@ Eigen::Vector2d CarriedOffset(const Eigen::Vector2d& offset_at_grasp_W, double y
 /// returned as they are.
 std::vector<Eigen::Vector2d> ConvexHull(std::vector<Eigen::Vector2d> points);
 
+/// Extent of `outline` across the axis at `axis_rad` (along its normal, the direction the fingers
+/// close in a grasp across the axis); 0 for an empty outline.
+double WidthAcross(const std::vector<Eigen::Vector2d>& outline, double axis_rad);
+
 /// The hull grown outwards by `margin_m` (each vertex pushed along its bisector).
 std::vector<Eigen::Vector2d> Grow(const std::vector<Eigen::Vector2d>& hull, double margin_m);
 

@@ -57,6 +57,15 @@ TEST(TaskGeometry, CarriedOffsetIsThePapersAxisSwapForAQuarterTurn) {
   EXPECT_TRUE(CarriedOffset({0.002, 0.0}, 1.0, 1.0).isApprox(Eigen::Vector2d(0.002, 0.0)));
 }
 
+TEST(TaskGeometry, WidthAcrossTheAxis) {
+  const std::vector<Eigen::Vector2d> rect = {{0, 0}, {0.09, 0}, {0.09, 0.05}, {0, 0.05}};
+  EXPECT_NEAR(WidthAcross(rect, 0.0), 0.05, 1e-12);        // axis along x: the 5 cm side
+  EXPECT_NEAR(WidthAcross(rect, M_PI / 2), 0.09, 1e-12);   // axis along y
+  EXPECT_NEAR(WidthAcross(rect, M_PI), 0.05, 1e-12);       // an axis has no direction
+  EXPECT_NEAR(WidthAcross(rect, M_PI / 4), (0.09 + 0.05) / std::sqrt(2.0), 1e-12);
+  EXPECT_EQ(WidthAcross({}, 0.3), 0.0);
+}
+
 TEST(TaskGeometry, ConvexHullAndGrow) {
   const auto hull = ConvexHull({{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0.5, 0.5}, {1, 0}});
   ASSERT_EQ(hull.size(), 4u);
