@@ -6,14 +6,22 @@ namespace kittwin::bench {
 
 const char* ToString(FailureCause cause) {
   switch (cause) {
-    case FailureCause::kNone: return "none";
-    case FailureCause::kBroken: return "broken";
-    case FailureCause::kPlanner: return "planner";
-    case FailureCause::kMismatch: return "mismatch";
-    case FailureCause::kGraspLost: return "grasp_lost";
-    case FailureCause::kAngle: return "angle";
-    case FailureCause::kPosition: return "position";
-    case FailureCause::kOther: return "other";
+    case FailureCause::kNone:
+      return "none";
+    case FailureCause::kBroken:
+      return "broken";
+    case FailureCause::kPlanner:
+      return "planner";
+    case FailureCause::kMismatch:
+      return "mismatch";
+    case FailureCause::kGraspLost:
+      return "grasp_lost";
+    case FailureCause::kAngle:
+      return "angle";
+    case FailureCause::kPosition:
+      return "position";
+    case FailureCause::kOther:
+      return "other";
   }
   return "other";
 }
@@ -28,10 +36,10 @@ std::optional<FailureCause> ParseFailureCause(const std::string& name) {
 }
 
 const std::vector<FailureCause>& AllFailureCauses() {
-  static const std::vector<FailureCause> all = {
-      FailureCause::kMismatch, FailureCause::kPlanner, FailureCause::kGraspLost,
-      FailureCause::kAngle,    FailureCause::kPosition, FailureCause::kOther,
-      FailureCause::kBroken};
+  static const std::vector<FailureCause> all = {FailureCause::kMismatch,  FailureCause::kPlanner,
+                                                FailureCause::kGraspLost, FailureCause::kAngle,
+                                                FailureCause::kPosition,  FailureCause::kOther,
+                                                FailureCause::kBroken};
   return all;
 }
 
@@ -71,6 +79,7 @@ nlohmann::json ToJson(const IterationRecord& r) {
   j["wall_s"] = r.wall_s;
   j["timing_s"] = r.timing_s;
   j["pictures"] = r.pictures;
+  j["disturbed"] = r.disturbed;
   return j;
 }
 
@@ -125,6 +134,7 @@ IterationRecord IterationFromJson(const nlohmann::json& j, const std::string& wh
   r.wall_s = Get<double>(j, "wall_s", where);
   r.timing_s = Get<std::map<std::string, double>>(j, "timing_s", where);
   r.pictures = Get<std::vector<std::string>>(j, "pictures", where);
+  if (j.contains("disturbed")) r.disturbed = Get<std::vector<std::string>>(j, "disturbed", where);
   return r;
 }
 

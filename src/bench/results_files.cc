@@ -70,8 +70,8 @@ std::string ReportMarkdown(const RunInfo& info, const RunLog& log, const ojson& 
   const ojson& pp = sm["per_part"];
   s << "# kittwin benchmark: " << info.scene_name << "\n\n"
     << "Scene `" << info.scene << "`, strategy `" << info.strategy << "`, seed " << info.seed
-    << ", " << sm["iterations"].get<int>() << " of " << info.iterations
-    << " iterations complete, " << sm["attempts"].get<int>() << " attempts";
+    << ", " << sm["iterations"].get<int>() << " of " << info.iterations << " iterations complete, "
+    << sm["attempts"].get<int>() << " attempts";
   if (sm["broken_iterations"].get<int>() > 0) {
     s << " (" << sm["broken_iterations"].get<int>() << " iterations broken: see attempts.jsonl)";
   }
@@ -108,6 +108,14 @@ std::string ReportMarkdown(const RunInfo& info, const RunLog& log, const ojson& 
     << "-" << Pct(gp["wilson95"][1].get<double>()) << " | 212 / 262 | 80.92 |\n\n"
     << "Planner failures: twin " << sm["planner_failures"].get<int>() << " of "
     << sm["attempts"].get<int>() << ", paper 72 of 350.\n\n";
+  if (sm.contains("overall_at_end")) {
+    const ojson& end = sm["overall_at_end"];
+    s << "At the end of each iteration (the twin only; the paper scores each attempt as it ends): "
+      << sm["disturbed"].get<int>() << " placed parts were knocked out of their pockets by later "
+      << "attempts, so " << end["success"].get<int>() << " / " << end["attempts"].get<int>() << " ("
+      << Pct(end["rate"].get<double>()) << " %) are in the box; " << sm["complete_kits"].get<int>()
+      << " of " << sm["iterations"].get<int>() << " kits are complete.\n\n";
+  }
 
   // Table 3.
   s << "## Table 3: misplacements by part\n\n"
@@ -120,8 +128,8 @@ std::string ReportMarkdown(const RunInfo& info, const RunLog& log, const ojson& 
     ang_total += f["angle"].get<int>();
     s << "| " << parts[i] << " | " << f["position"].get<int>() << " | "
       << (paper_set ? std::to_string(kPaperParts[i].position) : "-") << " | "
-      << f["angle"].get<int>() << " | "
-      << (paper_set ? std::to_string(kPaperParts[i].angle) : "-") << " |\n";
+      << f["angle"].get<int>() << " | " << (paper_set ? std::to_string(kPaperParts[i].angle) : "-")
+      << " |\n";
   }
   s << "| total | " << pos_total << " | 41 | " << ang_total << " | 9 |\n\n";
   if (paper_set) s << "The paper's object No.k is the scene's k-th part.\n\n";
@@ -133,7 +141,8 @@ std::string ReportMarkdown(const RunInfo& info, const RunLog& log, const ojson& 
   }
   s << "\nThe scorer checks, in order: broken (the iteration threw), planner (no path), mismatch "
        "(wrong hole), grasp_lost (the part is not in the box), angle (the part would not fit the "
-       "pocket at its final yaw even centred), position (it would, but a corner is out), other.\n\n";
+       "pocket at its final yaw even centred), position (it would, but a corner is out), "
+       "other.\n\n";
 
   // Per part.
   s << "## Per part (planner failures left out)\n\n"

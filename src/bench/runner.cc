@@ -139,10 +139,14 @@ double Seconds(std::chrono::steady_clock::time_point since) {
 
 ProgressDisplay::Style StyleFor(ProgressMode mode) {
   switch (mode) {
-    case ProgressMode::kBar: return ProgressDisplay::Style::kBar;
-    case ProgressMode::kLines: return ProgressDisplay::Style::kLines;
-    case ProgressMode::kQuiet: return ProgressDisplay::Style::kQuiet;
-    case ProgressMode::kAuto: break;
+    case ProgressMode::kBar:
+      return ProgressDisplay::Style::kBar;
+    case ProgressMode::kLines:
+      return ProgressDisplay::Style::kLines;
+    case ProgressMode::kQuiet:
+      return ProgressDisplay::Style::kQuiet;
+    case ProgressMode::kAuto:
+      break;
   }
   return ProgressDisplay::AutoStyle();
 }
@@ -182,10 +186,9 @@ int RunSerial(const BenchOptions& o, IterationRunner& runner, const RunLog& done
       });
       IterationRecord rec;
       rec.iteration = i;
-      const fs::path picture_dir =
-          i < o.picture_iterations
-              ? fs::path("pictures") / ("iteration_" + std::to_string(i))
-              : fs::path();
+      const fs::path picture_dir = i < o.picture_iterations
+                                       ? fs::path("pictures") / ("iteration_" + std::to_string(i))
+                                       : fs::path();
       const auto t0 = std::chrono::steady_clock::now();
       // The one place besides main() where exceptions are caught: a broken iteration is recorded
       // with its error and the run goes on.
@@ -194,6 +197,7 @@ int RunSerial(const BenchOptions& o, IterationRunner& runner, const RunLog& done
         rec.sim_s = out.sim_s;
         rec.timing_s = out.timing_s;
         rec.pictures = out.pictures;
+        rec.disturbed = out.disturbed;
       } catch (const std::exception& e) {
         rec.broken = true;
         rec.error = e.what();
@@ -256,8 +260,8 @@ int RunParallel(const BenchOptions& o, const RunLog& done,
     for (const auto& a : o.worker_args) args.push_back(a);
     for (const std::string& a :
          {std::string("--out"), w.dir.string(), std::string("--shard"), w.shard.ToString(),
-          std::string("--jobs"), std::string("1"), std::string("--progress"),
-          std::string("quiet"), std::string("--resume"), std::string("--pictures"),
+          std::string("--jobs"), std::string("1"), std::string("--progress"), std::string("quiet"),
+          std::string("--resume"), std::string("--pictures"),
           std::to_string(o.picture_iterations)}) {
       args.push_back(a);
     }
@@ -357,8 +361,9 @@ int RunBench(const BenchOptions& o, IterationRunner* runner) {
   EnsureDirectory(o.out_dir);
   const bool had_run = fs::exists(o.out_dir / "run.json");
   if (had_run && !o.resume) {
-    throw InputError(o.out_dir.string() +
-                     ": holds a run already; pass --resume to continue it, or choose another --out");
+    throw InputError(
+        o.out_dir.string() +
+        ": holds a run already; pass --resume to continue it, or choose another --out");
   }
   RunLog done;
   if (o.resume && had_run) {

@@ -36,8 +36,10 @@ class AttemptSink {
 /// What a finished iteration reports besides its attempts.
 struct IterationOutcome {
   double sim_s = 0;
-  std::map<std::string, double> timing_s;  // wall-clock by stage (physics, render, vision, planning)
-  std::vector<std::string> pictures;       // PNGs saved, relative to the run directory
+  std::map<std::string, double>
+      timing_s;                        // wall-clock by stage (physics, render, vision, planning)
+  std::vector<std::string> pictures;   // PNGs saved, relative to the run directory
+  std::vector<std::string> disturbed;  // placed parts out of their pockets at the end
 };
 
 /// One iteration of the benchmark: a fresh cell from (seed, iteration), the task, the scoring.
@@ -54,13 +56,13 @@ class IterationRunner {
 enum class ProgressMode { kAuto, kBar, kLines, kQuiet };
 
 struct BenchOptions {
-  RunInfo info;                      // scene, seed, strategy, iterations, part names
+  RunInfo info;  // scene, seed, strategy, iterations, part names
   std::filesystem::path out_dir;
   int jobs = 1;
   Shard shard;
   bool resume = false;
   ProgressMode progress = ProgressMode::kAuto;
-  int picture_iterations = 1;        // save pictures of the first N iterations
+  int picture_iterations = 1;  // save pictures of the first N iterations
   /// The program and arguments that run this benchmark in a worker, without --jobs, --shard,
   /// --out, --resume and --progress (added per worker). Needed when jobs > 1.
   std::filesystem::path self_exe = "/proc/self/exe";

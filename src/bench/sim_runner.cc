@@ -291,13 +291,36 @@ class Scorer : public task::TaskObserver {
              (a.message.empty() ? "" : ": " + a.message);
     r.sim_s = a.t_end_s - a.t_start_s;
     r.wall_s = wall_of_attempt ? wall_of_attempt() : 0.0;
+    for (int part : placed_)  // who knocked whom out (-vv)
+      if (!InPocket(part)) {
+        KITTWIN_LOG(kDebug, "truth: " << scene_.parts[part].name << " is out of its pocket after "
+                                      << "the attempt of " << r.part_name);
+      }
+    if (r.success()) placed_.push_back(r.part);
     sink_.Record(r);
     slip_true_.reset();
   }
+  bool InPocket(int part) const {
+    const int pocket = scene::PocketOfPart(scene_, part);
+    return pocket >= 0 &&
+           ScoreInPocket(scene_.parts[part], world_.TruePartPose(part), scene_.box.pockets[pocket],
+                         world_.TruePocketPose(pocket), world_.options().margin_m)
+               .fully_inside;
+  }
+  // The parts that their attempts placed and that are no longer fully inside their pockets now.
+  std::vector<std::string> Disturbed() const {
+    std::vector<std::string> out;
+    for (int part : placed_)
+      if (!InPocket(part)) out.push_back(scene_.parts[part].name);
+    return out;
+  }
   void SavePlacedBox(render::Renderer& renderer) {
     if (picture_dir_.empty() || !box_frame_) return;
+    // The box as the overview camera would see it with the arm out of the way: the arm ends the
+    // task above the box, at or around the overview camera's pose.
     std::vector<render::PosedMesh> meshes;
-    for (const auto& b : world_.VisualBodies()) meshes.push_back({b.mesh, b.X_WM, b.rgb});
+    for (const auto& b : world_.VisualBodies())
+      if (!b.robot) meshes.push_back({b.mesh, b.X_WM, b.rgb});
     const render::RenderedView v = renderer.Render(meshes, box_frame_->X_WC, box_frame_->frame.K);
     cv::Mat rgb(v.K.height, v.K.width, CV_8UC3, const_cast<uint8_t*>(v.rgb.data()));
     cv::Mat bgr;
@@ -347,6 +370,7 @@ class Scorer : public task::TaskObserver {
   const scene::Scene& scene_;
   physics::World& world_;
   std::optional<Pose> X_TP_grasp_;  // the part in the tool frame at the final grasp
+  std::vector<int> placed_;         // parts whose attempt succeeded, in attempt order
   AttemptSink& sink_;
   const vision::Pipeline& pipeline_;
   fs::path run_dir_, picture_dir_;
@@ -485,7 +509,11 @@ IterationOutcome SimIterationRunner::Run(int iteration, const fs::path& run_dir,
   };
   Rng task_rng = it.Derive("task");
   task.Run(task_rng, &scorer);
-  scorer.SavePlacedBox(*impl_->renderer);
+  try {  // the attempts are scored: a picture that cannot be made does not break the iteration
+    scorer.SavePlacedBox(*impl_->renderer);
+  } catch (const std::exception& e) {
+    KITTWIN_LOG(kWarn, "iteration " << iteration << ": no placed-box picture: " << e.what());
+  }
   if (impl_->options.done) impl_->options.done();
 
   IterationOutcome out;
@@ -496,6 +524,7 @@ IterationOutcome SimIterationRunner::Run(int iteration, const fs::path& run_dir,
                   {"planning", times.planning},
                   {"physics", std::max(0.0, wall - times.render - times.vision - times.planning)}};
   out.pictures = scorer.pictures;
+  out.disturbed = scorer.Disturbed();
   return out;
 }
 

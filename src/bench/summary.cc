@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "common/error.h"
 
@@ -38,10 +39,12 @@ RunInfo RunInfo::FromJson(const nlohmann::json& j, const std::string& where) {
 std::string RunInfo::Difference(const RunInfo& o) const {
   if (scene != o.scene) return "scene ('" + scene + "' vs '" + o.scene + "')";
   if (scene_name != o.scene_name) return "scene_name";
-  if (seed != o.seed) return "seed (" + std::to_string(seed) + " vs " + std::to_string(o.seed) + ")";
+  if (seed != o.seed)
+    return "seed (" + std::to_string(seed) + " vs " + std::to_string(o.seed) + ")";
   if (strategy != o.strategy) return "strategy ('" + strategy + "' vs '" + o.strategy + "')";
   if (iterations != o.iterations) {
-    return "iterations (" + std::to_string(iterations) + " vs " + std::to_string(o.iterations) + ")";
+    return "iterations (" + std::to_string(iterations) + " vs " + std::to_string(o.iterations) +
+           ")";
   }
   if (part_names != o.part_names) return "parts";
   return "";
@@ -150,10 +153,11 @@ ojson Summarize(const RunInfo& info, const RunLog& log) {
   std::vector<Tally> per(info.part_names.size());
   std::vector<Errors> per_errors(info.part_names.size());
   double sim_s = 0;
-  int broken = 0;
+  int broken = 0, disturbed = 0, complete_kits = 0;
   for (const auto& r : log.iterations) {
     sim_s += r.sim_s;
     if (r.broken) ++broken;
+    disturbed += static_cast<int>(r.disturbed.size());
   }
   for (const auto& a : log.attempts) {
     all.Add(a);
@@ -182,6 +186,20 @@ ojson Summarize(const RunInfo& info, const RunLog& log) {
   j["planner_failures"] = all.planner_failures;
   j["overall"] = Rate(all.overall_success, all.overall_attempts);
   j["grasp_place"] = Rate(all.grasp_place_success, all.grasp_place_attempts);
+  // The kit at the end of each iteration: a placed part that a later attempt knocked out of its
+  // pocket counts in "overall" (its own attempt succeeded) but not here.
+  {
+    std::map<int, int> placed;  // iteration -> parts its attempts placed
+    for (const auto& a : log.attempts)
+      if (a.success()) ++placed[a.iteration];
+    for (const auto& r : log.iterations) {
+      const int in = placed[r.iteration] - static_cast<int>(r.disturbed.size());
+      if (!r.broken && r.attempts > 0 && in == r.attempts) ++complete_kits;
+    }
+  }
+  j["disturbed"] = disturbed;
+  j["overall_at_end"] = Rate(all.overall_success - disturbed, all.overall_attempts);
+  j["complete_kits"] = complete_kits;
   j["failures"] = Failures(all);
   j["errors"] = all_errors.ToJson();
   ojson pp = ojson::object();

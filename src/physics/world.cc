@@ -718,7 +718,8 @@ std::vector<VisualBody> World::VisualBodies() const {
     if (l.visual.empty()) continue;
     out.push_back(
         {&l.visual, LinkPose(static_cast<int>(k)),
-         l.gripper ? Eigen::Vector3f(0.15f, 0.15f, 0.15f) : Eigen::Vector3f(0.6f, 0.65f, 0.7f)});
+         l.gripper ? Eigen::Vector3f(0.15f, 0.15f, 0.15f) : Eigen::Vector3f(0.6f, 0.65f, 0.7f),
+         true});
   }
   return out;
 }

@@ -24,6 +24,7 @@ struct VisualBody {
   const geometry::TriangleMesh* mesh = nullptr;
   Pose X_WM = Pose::Identity();
   Eigen::Vector3f rgb = Eigen::Vector3f::Ones();
+  bool robot = false;  // a link of the arm or the gripper
 };
 
 /// Settings of the world; the scene's `physics:` section sets them (keys as the field names).
@@ -38,11 +39,11 @@ struct WorldOptions {
   /// physics.finger_spinning_friction_m. Bullet adds pad x part mu (0.005) to the part's 1.0 x
   /// finger_friction, so the pads' torsional friction is in effect unlimited (world.cc).
   double finger_spinning_friction_m = 0.01;
-  double table_friction = 0.6;               // physics.table_friction
-  double box_friction = 0.6;                 // physics.box_friction
-  double robot_friction = 0.5;               // physics.robot_friction (arm links)
-  bool friction_anchors = true;              // physics.friction_anchors
-  bool allow_sleep = true;                   // physics.allow_sleep: resting parts deactivate
+  double table_friction = 0.6;   // physics.table_friction
+  double box_friction = 0.6;     // physics.box_friction
+  double robot_friction = 0.5;   // physics.robot_friction (arm links)
+  bool friction_anchors = true;  // physics.friction_anchors
+  bool allow_sleep = true;       // physics.allow_sleep: resting parts deactivate
   /// physics.contact_islands: simulation islands joined by contact points only (Bullet joins
   /// every AABB overlap, which kept resting parts near the arm awake); false = Bullet's islands.
   bool contact_islands = true;

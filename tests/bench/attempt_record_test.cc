@@ -43,7 +43,14 @@ TEST(AttemptRecord, IterationRoundTrip) {
   r.wall_s = 9;
   r.timing_s = {{"physics", 4.5}};
   r.pictures = {"pictures/a.png"};
+  r.disturbed = {"No.3", "No.4"};
   EXPECT_EQ(ToJson(IterationFromJson(ToJson(r), "test")), ToJson(r));
+  // A log written before the key existed reads as nothing disturbed.
+  nlohmann::json old = ToJson(r);
+  old.erase("disturbed");
+  EXPECT_TRUE(IterationFromJson(old, "test").disturbed.empty());
+  old["disturbed"] = "No.3";
+  EXPECT_THROW(IterationFromJson(old, "test"), InputError);
 }
 
 TEST(AttemptRecord, CauseNamesParseBack) {

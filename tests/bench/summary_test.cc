@@ -48,9 +48,9 @@ TEST(Summary, CountsAsThePaperDoes) {
   r.iteration = 0;
   r.sim_s = 12.5;
   log.iterations = {r};
-  log.attempts = {A(0, FailureCause::kNone),        A(0, FailureCause::kNone),
-                  A(0, FailureCause::kPlanner),     A(1, FailureCause::kMismatch, false),
-                  A(1, FailureCause::kPosition),    A(1, FailureCause::kAngle),
+  log.attempts = {A(0, FailureCause::kNone),     A(0, FailureCause::kNone),
+                  A(0, FailureCause::kPlanner),  A(1, FailureCause::kMismatch, false),
+                  A(1, FailureCause::kPosition), A(1, FailureCause::kAngle),
                   A(1, FailureCause::kBroken)};
   log.attempts.back().hole = -1;  // broken before matching
   const auto s = Summarize(info, log);
@@ -73,6 +73,35 @@ TEST(Summary, CountsAsThePaperDoes) {
   EXPECT_DOUBLE_EQ(s["sim_s"].get<double>(), 12.5);
   EXPECT_FALSE(s.contains("wall_s"));
   EXPECT_EQ(s.dump().find("wall"), std::string::npos);
+}
+
+TEST(Summary, PartsKnockedOutLaterCountAtTheEndOnly) {
+  RunInfo info;
+  info.part_names = {"p0", "p1", "p2"};
+  info.iterations = 2;
+  RunLog log;
+  IterationRecord r0, r1;
+  r0.iteration = 0;
+  r0.attempts = 3;
+  r0.disturbed = {"p0"};  // placed, then knocked out by a later attempt
+  r1.iteration = 1;
+  r1.attempts = 3;
+  log.iterations = {r0, r1};
+  for (int it = 0; it < 2; ++it)
+    for (int p = 0; p < 3; ++p) {
+      log.attempts.push_back(A(p, FailureCause::kNone));
+      log.attempts.back().iteration = it;
+    }
+  log.attempts.back().cause = FailureCause::kPlanner;  // iteration 1's last part: no path
+  const auto s = Summarize(info, log);
+  EXPECT_EQ(s["overall"]["success"], 5);  // each attempt as it ended (the paper's way)
+  EXPECT_EQ(s["overall"]["attempts"], 5);
+  EXPECT_EQ(s["disturbed"], 1);
+  EXPECT_EQ(s["overall_at_end"]["success"], 4);
+  EXPECT_EQ(s["overall_at_end"]["attempts"], 5);
+  EXPECT_EQ(s["complete_kits"], 0);  // iteration 0 lost p0, iteration 1 never placed p2
+  log.iterations[0].disturbed.clear();
+  EXPECT_EQ(Summarize(info, log)["complete_kits"], 1);
 }
 
 TEST(Summary, UnknownPartIsAnInputError) {

@@ -303,8 +303,13 @@ TEST_F(WorldTest, SimulatedArmForwardKinematicsMatchesTheDhModel) {
   const Pose X_WT = w.LinkPose(w.FindLink("tool_point"));
   const Pose X_WF = w.LinkPose(flange);
   EXPECT_LT(((X_WF.inverse() * X_WT).translation() - Eigen::Vector3d(0, 0, 0.1575)).norm(), 1e-6);
-  // The robot's links are in the visual bodies.
-  EXPECT_GT(w.VisualBodies().size(), 2 + s.parts.size() + 6);
+  // The robot's links are in the visual bodies, flagged as the robot's; the rest are not.
+  const auto bodies = w.VisualBodies();
+  EXPECT_GT(bodies.size(), 2 + s.parts.size() + 6);
+  size_t robot = 0;
+  for (const auto& b : bodies) robot += b.robot ? 1 : 0;
+  EXPECT_GE(robot, 6u);
+  EXPECT_EQ(bodies.size() - robot, 2 + s.parts.size());
 }
 
 }  // namespace
