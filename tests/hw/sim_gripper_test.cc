@@ -117,6 +117,41 @@ TEST(SimGripper, ClosingOnNothingReportsNoContact) {
   EXPECT_EQ(op.gPO[0], 0);
 }
 
+// A part that slides out of the hand as it is lifted (no friction at all): the fingers that had
+// stopped on it close on to the command and the status stops reporting contact (gDT 3), as the
+// real gripper's do, so the task can tell an empty hand from a full one.
+TEST(SimGripper, FingersCloseOnWhenThePartSlipsOut) {
+  scene::Scene s = S();
+  s.parts[0].friction = 0.0;
+  Rig rig(s, PartAt(s, 0, 0.65, -0.25, 0.4), {0});
+  const auto axes = geometry::ComputePrincipalAxes(s.parts[0].footprint);
+  const Eigen::Vector2d c = Eigen::Vector2d(0.65, -0.25) + Eigen::Rotation2Dd(0.4) * axes.centroid;
+  Pose X = DownTool(Eigen::Vector3d(c.x(), c.y(), s.table_top_z() + 0.3),
+                    0.4 + axes.major_angle_rad + M_PI / 2);
+  rig.StartAt(X);
+  X.translation().z() =
+      s.table_top_z() +
+      robot::FingerEnvelopeOf(GripperModel(), 0, 255, robot::GripperMode::kBasic).reach_m + 0.006;
+  ASSERT_TRUE(rig.MoveTo(X, 0.25, 1.0).ok());
+  SimGripper& g = rig.cell->gripper();
+  g.Command(255, 128, 128);
+  const GripperStatus closed = g.WaitForMotion(5.0);
+  EXPECT_TRUE(closed.InContact());  // stopped on the part
+  X.translation().z() += 0.1;
+  ASSERT_TRUE(rig.MoveTo(X, 0.25, 1.0).ok());
+  rig.cell->clock().Sleep(1.0);
+  const GripperStatus lifted = g.GetStatus();
+  std::printf(
+      "frictionless part after the lift: gSTA %d gDT %d %d %d gPO %d %d %d, part %.1f mm "
+      "above the table\n",
+      lifted.gSTA, lifted.gDT[0], lifted.gDT[1], lifted.gDT[2], lifted.gPO[0], lifted.gPO[1],
+      lifted.gPO[2], (rig.cell->world().TruePartPose(0).translation().z() - s.table_top_z()) * 1e3);
+  EXPECT_LT(rig.cell->world().TruePartPose(0).translation().z() - s.table_top_z(), 0.01);
+  EXPECT_FALSE(lifted.InContact());
+  for (int f = 0; f < 3; ++f) EXPECT_NE(lifted.gDT[f], 2) << f;
+  for (int f = 0; f < 3; ++f) EXPECT_GT(lifted.gPO[f], closed.gPO[f]) << f;
+}
+
 struct GraspResult {
   bool ok = false;
   GripperStatus status;
@@ -234,9 +269,12 @@ GraspResult GraspAndCarry(const scene::Scene& s, int i) {
     robot::JointTrajectory tr;
     for (double t = 0; t <= T + 1e-9; t += 0.008) {
       double sd, vd;
-      if (t < ta) sd = 0.5 * amax * t * t, vd = amax * t;
-      else if (t > T - ta) sd = std::abs(d) - 0.5 * amax * (T - t) * (T - t), vd = amax * (T - t);
-      else sd = 0.5 * amax * ta * ta + v * (t - ta), vd = v;
+      if (t < ta)
+        sd = 0.5 * amax * t * t, vd = amax * t;
+      else if (t > T - ta)
+        sd = std::abs(d) - 0.5 * amax * (T - t) * (T - t), vd = amax * (T - t);
+      else
+        sd = 0.5 * amax * ta * ta + v * (t - ta), vd = v;
       robot::JointVector q = q0, qd = robot::JointVector::Zero();
       q[5] += std::copysign(sd, d);
       qd[5] = std::copysign(vd, d);

@@ -91,6 +91,26 @@ void SimGripper::Servo(double /*t*/) {
     const double target = robot::ScissorAngle(ToRobot(mode_));
     world_.SetJointMotor(scissor_[s], target, 0.0, options_.kp, 1.0, 10.0);
   }
+  // Stopped on a part that is no longer there (no finger touches anything): the actuators drive
+  // on toward the command. A finger that stopped without touching, beside two that hold the
+  // part, stays where it is.
+  if (options_.lost_contact_s > 0) {
+    bool stopped = false, touching = false;
+    for (const Finger& F : fingers_) {
+      if (F.dt != 2) continue;
+      stopped = true;
+      for (int k = 0; k < 3 && !touching; ++k) touching = world_.LinkTouches(F.link[k], -2);
+    }
+    untouched_s_ = stopped && !touching ? untouched_s_ + dt : 0.0;
+    if (untouched_s_ > options_.lost_contact_s) {
+      untouched_s_ = 0.0;
+      for (Finger& F : fingers_) {
+        if (F.dt != 2) continue;
+        F.locked = {false, false, false};
+        F.dt = 0;
+      }
+    }
+  }
   for (Finger& F : fingers_) {
     const double goal = active_ ? (go_ ? position_ : F.g) : 0.0;
     const bool closing = goal > F.g;

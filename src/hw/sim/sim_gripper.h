@@ -39,6 +39,10 @@ struct SimGripperOptions {
   /// joints cannot open beyond where they were when it stopped. Off, finger A (alone against B
   /// and C) gave way and small parts slid 8-10 mm in the hand during a carry.
   bool non_backdrivable = true;
+  /// Fingers stopped by contact none of whose phalanges has touched anything for this long have
+  /// lost their object: they close on to the commanded position (gDT 3 when there), as the real
+  /// gripper's fingers do when a part slips out (0: never).
+  double lost_contact_s = 0.1;
 };
 
 class SimGripper : public Gripper {
@@ -82,6 +86,7 @@ class SimGripper : public Gripper {
   SimClock& clock_;
   SimGripperOptions options_;
   std::array<Finger, 3> fingers_;
+  double untouched_s_ = 0.0;  // how long the stopped fingers have touched nothing
   std::array<int, 2> scissor_{-1, -1};
   GripperMode mode_ = GripperMode::kBasic;
   bool active_ = false;
