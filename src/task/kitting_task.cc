@@ -9,6 +9,10 @@
 
 namespace kittwin::task {
 
+namespace {
+constexpr double kReleaseRaiseStep = 0.004;  // m, steps of a higher release (max_release_raise_m)
+}  // namespace
+
 const char* ToString(PlanOutcome o) {
   switch (o) {
     case PlanOutcome::kSolved:
@@ -196,6 +200,22 @@ bool KittingTask::Close() {
   return contact >= 2;
 }
 
+bool KittingTask::StillHolding(AttemptReport& a, const std::string& stage) {
+  if (!p_.check_hold) return true;
+  const hw::GripperStatus st = hw_.gripper->GetStatus();
+  int contact = 0;
+  for (int i = 0; i < 3; ++i) contact += st.gDT[i] == 2 ? 1 : 0;
+  if (contact >= 2) return true;
+  KITTWIN_LOG(kDebug, "after " << stage << ": gDT " << int(st.gDT[0]) << int(st.gDT[1])
+                               << int(st.gDT[2]) << " gPO " << int(st.gPO[0]) << " "
+                               << int(st.gPO[1]) << " " << int(st.gPO[2])
+                               << ": the part is not in the hand");
+  a.status = AttemptStatus::kGraspLost;
+  a.stage = stage;
+  a.message = "the fingers closed past the part: it is not in the hand";
+  return false;
+}
+
 void KittingTask::SetOpening(int position) {
   opening_ = position;
   reach_open_ = motion_.FingerReach(position, position);
@@ -203,11 +223,11 @@ void KittingTask::SetOpening(int position) {
   motion_.SetFingerPosition(position);
 }
 
-void KittingTask::ChooseOpening(int obj, const Blob& target, double support_z,
+bool KittingTask::ChooseOpening(int obj, const Blob& target, double support_z,
                                 const Eigen::Vector2d& xy, double* yaw) {
   if (!p_.preshape_fingers) {
     SetOpening(p_.open_position);
-    return;
+    return true;
   }
   // The target is an obstacle too: an opening whose fingers would touch it is too narrow.
   SetObstacles(obj, PerceivedObstacle{"target", target.outline_W, support_z, target.top_z_W});
@@ -250,28 +270,37 @@ void KittingTask::ChooseOpening(int obj, const Blob& target, double support_z,
                                              << " deg off the principal axis");
   // Nothing fits: open wide and let the planner say why.
   SetOpening(chosen >= 0 ? chosen : p_.open_position);
+  return chosen >= 0;
 }
 
-void KittingTask::Open() {
+void KittingTask::Open(bool in_box) {
   // Letting go: at least release_margin counts wider than where the fingers stopped on the
   // part, so that lifting does not drag it along; never narrower than the chosen opening.
   // Where the planner's model says the wider fingers would meet a neighbour, open less.
   int open = opening_;
   if (contact_position_ >= 0) {
     const Pose X_WF = cell_.X_WR * hw_.arm->GetState().X_BF;
-    const int widest =
-        std::min(open, std::max(p_.open_position, contact_position_ - p_.release_margin));
+    const bool narrow = in_box && p_.placed_as_obstacles;
+    const int just_free = std::max(
+        p_.open_position, contact_position_ - (narrow ? p_.box_release_margin : p_.release_margin));
+    const int widest = narrow ? just_free : std::min(open, just_free);
+    narrow_release_ = narrow_release_ || narrow;
     open = widest;  // nothing free: the widest, and the next move's start check says why
+    bool free = false;
     for (int o = widest; o <= contact_position_ - p_.release_margin / 3; o += 10) {
       motion_.SetFingerPosition(o);
       if (motion_.IsFree(X_WF)) {
         open = o;
+        free = true;
         break;
       }
     }
+    KITTWIN_LOG(kDebug, "open to " << open << " (contact at " << contact_position_ << ", "
+                                   << (free ? "clear" : "nothing clears") << ")");
     contact_position_ = -1;
   }
   motion_.SetFingerPosition(open);
+  hand_position_ = open;
   hw_.gripper->Command(static_cast<uint8_t>(open), static_cast<uint8_t>(p_.grip_speed),
                        static_cast<uint8_t>(p_.grip_force));
   hw_.gripper->WaitForMotion(3.0);
@@ -284,6 +313,8 @@ void KittingTask::SetObstacles(int skip_object, std::optional<PerceivedObstacle>
   const double table_z = cell_.table_top_z();
   std::vector<PerceivedObstacle> obs;
   if (extra) obs.push_back(*extra);
+  if (p_.placed_as_obstacles && !hide_in_box_)
+    obs.insert(obs.end(), in_box_.begin(), in_box_.end());
   for (size_t i = 0; i < report_.objects.size(); ++i) {
     if (static_cast<int>(i) == skip_object || placed_[i]) continue;
     const Blob& b = report_.objects[i];
@@ -327,19 +358,41 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
   }
   const Blob overview_hole = report_.holes[a.hole];
   const double look_yaw = CurrentYaw();
+  // After a narrow release in the box the nearly closed fingers hang in the wrist camera's view
+  // of a close look at a small part: open the hand again first.
+  // (Not where the planner's model says the opening fingers would meet the arm's own forearm.)
+  if (narrow_release_) {
+    narrow_release_ = false;
+    motion_.SetFingerPosition(opening_);
+    if (motion_.IsFree(cell_.X_WR * hw_.arm->GetState().X_BF)) {
+      Open();
+    } else {
+      motion_.SetFingerPosition(hand_position_);
+    }
+  }
 
-  // 1. Close look above the object (the camera straight above its centroid).
+  // 1. Close look above the object (the camera straight above its centroid). Where the arm's
+  // own links hide it from the wrist camera, look again with the hand turned a quarter turn
+  // either way (max_relooks), which moves the forearm out of the view.
   SetObstacles(obj);
-  const Pose X_look = FlangeForCamera(
-      {a.object_centroid_W.x(), a.object_centroid_W.y(), table_z + p_.close_look_height_m},
-      look_yaw, cell_.X_FC);
-  if (MoveFree(X_look, &a, "look_object") != Move::kOk) return;
-  const std::vector<Blob> close = perception_.Objects(Look("close_object"));
-  std::optional<Blob> b = Nearest(close, a.object_centroid_W);
-  for (const Blob& c : close) {
-    KITTWIN_LOG(kDebug, "close look at object " << obj << " (" << a.object_centroid_W.transpose()
-                                                << "): blob at " << c.centroid_W.transpose()
-                                                << " top " << c.top_z_W);
+  Pose X_look;
+  std::optional<Blob> b;
+  for (int k = 0; k <= p_.max_relooks && !b; ++k) {
+    const double yaw = look_yaw + (k == 0 ? 0.0 : (k % 2 == 1 ? 1 : -1) * M_PI / 2);
+    X_look = FlangeForCamera(
+        {a.object_centroid_W.x(), a.object_centroid_W.y(), table_z + p_.close_look_height_m}, yaw,
+        cell_.X_FC);
+    if (MoveFree(X_look, &a, "look_object") != Move::kOk) return;
+    const std::vector<Blob> close = perception_.Objects(Look("close_object"));
+    b = Nearest(close, a.object_centroid_W);
+    for (const Blob& c : close) {
+      KITTWIN_LOG(kDebug, "close look at object " << obj << " (" << a.object_centroid_W.transpose()
+                                                  << "): blob at " << c.centroid_W.transpose()
+                                                  << " top " << c.top_z_W);
+    }
+    if (!b && k < p_.max_relooks) {
+      KITTWIN_LOG(kDebug, "object " << obj << " not seen; looking again turned");
+    }
   }
   if (!b) {
     a.status = AttemptStatus::kNotSeen;
@@ -459,6 +512,7 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
                "lift") != Move::kOk) {
     return;
   }
+  if (!StillHolding(a, "lift")) return;
 
   // 4. Close look above the matched hole, ICP for the rotation, the shift carried along.
   const Pose X_hole_look =
@@ -471,6 +525,7 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
           Nearest(perception_.Holes(Look("close_hole")), overview_hole.centroid_W)) {
     hole = *h;
   }
+  if (!StillHolding(a, "carry")) return;
   const double rotation = perception_.HoleRotation(last, hole, p_.robust_icp);
   a.place_rotation_rad = rotation;
   KITTWIN_LOG(kDebug, "ICP: object " << obj << " turns " << rotation * 180 / M_PI << " deg");
@@ -484,24 +539,70 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
   // 5. Place, release, retreat; with the closed loop, look at the result and correct it.
   auto place = [&](double yaw, const Eigen::Vector2d& xy, double z) -> Move {
     a.place_target_W = xy;
+    // The planner's hand, which kept the opening it grasped from, is as open as the release
+    // will be: the fingers must clear the parts placed around the pocket there.
+    if (p_.placed_as_obstacles && contact_position_ >= 0) {
+      motion_.SetFingerPosition(
+          std::max(p_.open_position, contact_position_ - p_.box_release_margin));
+    }
     if (Move m =
             MoveFree(FlangeForTool({xy.x(), xy.y(), z + p_.approach_height_m}, yaw, cell_.X_FT), &a,
                      "approach_hole");
         m != Move::kOk) {
       return m;
     }
-    if (Move m = MoveLine(FlangeForTool({xy.x(), xy.y(), z}, yaw, cell_.X_FT), &a, "descend_hole");
-        m != Move::kOk) {
-      return m;
+    // Next to a part that stands proud of the plate the fingers around this one may not reach
+    // the release height: let go higher, by up to max_release_raise_m, rather than hit it.
+    // (max_release_raise_m 0: the descent itself does not count the placed parts; the closed
+    // fingers wrap the held part, and the release's narrow opening keeps clear of them.)
+    const robot::JointVector q = hw_.arm->GetState().q;
+    MotionPlan down;
+    const bool past_placed = p_.max_release_raise_m <= 0 && !in_box_.empty();
+    if (past_placed) {
+      hide_in_box_ = true;
+      SetObstacles(obstacle_skip_, obstacle_extra_);
     }
+    for (double raise = 0.0;; raise += kReleaseRaiseStep) {
+      down = motion_.PlanLine(q, FlangeForTool({xy.x(), xy.y(), z + raise}, yaw, cell_.X_FT));
+      ++a.plans;
+      if (down.ok() || in_box_.empty() || raise + kReleaseRaiseStep > p_.max_release_raise_m + 1e-9)
+        break;
+      KITTWIN_LOG(kDebug,
+                  "descend to " << (z + raise) << " m: " << down.message << "; letting go higher");
+    }
+    if (past_placed) {
+      hide_in_box_ = false;
+      SetObstacles(obstacle_skip_, obstacle_extra_);
+    }
+    if (!down.ok()) {
+      a.status = AttemptStatus::kPlanner;
+      a.planner = down.outcome;
+      a.stage = "descend_hole";
+      a.message = down.message;
+      return Move::kPlanner;
+    }
+    if (Move m = Execute(down, &a, "descend_hole"); m != Move::kOk) return m;
     if (observer_) observer_->OnEvent(TaskEvent::kBeforeRelease, a);
-    Open();
+    // Let go of it in the planner's scene first: Open() looks for the widest opening whose
+    // fingers clear the neighbours, and the part (by design touching the box) is not a finger.
     motion_.SetHeld(std::nullopt, Pose::Identity());
+    Open(/*in_box=*/true);
     if (observer_) observer_->OnEvent(TaskEvent::kReleased, a);
     return MoveLine(FlangeForTool({xy.x(), xy.y(), z + p_.approach_height_m}, yaw, cell_.X_FT), &a,
                     "retreat");
   };
   if (place(yaw_p, target, release_z) != Move::kOk) return;
+  // Where the part stands now, as far as the camera knows: the last check's blob, else the
+  // hole's outline up to the top a part of this height would have in it.
+  std::optional<PerceivedObstacle> in_box;
+  auto in_its_hole = [&] {
+    const double proud_z = hole.top_z_W - std::abs(hole.step_m) + height;
+    if (proud_z > hole.top_z_W) {
+      in_box = PerceivedObstacle{"placed_" + std::to_string(obj), hole.outline_W, hole.top_z_W,
+                                 proud_z, p_.placed_margin_m};
+    }
+  };
+  in_its_hole();
 
   if (p_.closed_loop_place) {
     double yaw = yaw_p;
@@ -513,6 +614,12 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
         return;
       }
       std::optional<Blob> seen = Nearest(perception_.Objects(Look("check_place")), hole.centroid_W);
+      in_box.reset();
+      if (seen) {
+        in_box = PerceivedObstacle{"placed_" + std::to_string(obj), seen->outline_W,
+                                   hole.top_z_W - std::abs(hole.step_m), seen->top_z_W,
+                                   p_.placed_margin_m};
+      }
       if (!seen) {
         KITTWIN_LOG(kDebug, "check place of object " << obj << ": nothing seen at the hole");
         break;  // nothing stands out of the pocket
@@ -537,12 +644,36 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
       top_z = seen->top_z_W;
       support_z = seen->top_z_W - seen->step_m;  // the plate around the pocket
       yaw_g = GraspYaw(perception_.PrincipalAngle(*seen), p_.closing_axis, yaw);
+      // The parts placed before stand around it: grasp it higher where the fingers would meet
+      // them, or leave it where it is rather than knock them out of their pockets.
+      if (p_.placed_as_obstacles && !in_box_.empty()) {
+        const double base_z = support_z;
+        bool clear = false;
+        for (double raise = 0.0; raise <= p_.max_regrasp_raise_m + 1e-9;
+             raise += kReleaseRaiseStep) {
+          support_z = base_z + raise;
+          double yaw_try = yaw_g;
+          if (support_z + 2 * p_.fingertip_clearance_m > top_z) break;  // too little to hold
+          if (ChooseOpening(obj, *seen, support_z, grasp_xy, &yaw_try)) {
+            clear = true;
+            break;
+          }
+        }
+        if (!clear) {
+          KITTWIN_LOG(kDebug, "correction of object " << obj << ": no grasp clears the parts "
+                                                      << "placed around it; left as it is");
+          support_z = base_z;
+          SetObstacles(-1);
+          break;
+        }
+      }
       bool again = false;
       if (descend_and_close(*seen, &again) != Move::kOk) return;
       if (!again) {
         Open();
         break;
       }
+      in_box.reset();  // in the hand again
       const double above_bottom = grasp_z - (seen->top_z_W - height);
       if (MoveLine(FlangeForTool({grasp_xy.x(), grasp_xy.y(),
                                   std::max(table_z + p_.transit_height_m, AboveToolZ(top_z))},
@@ -555,8 +686,10 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
           Move::kOk) {
         return;
       }
+      in_its_hole();
     }
   }
+  if (in_box) in_box_.push_back(*in_box);
   a.status = AttemptStatus::kPlaced;
   a.stage = "done";
 }
@@ -599,6 +732,7 @@ TaskReport KittingTask::Run(Rng& rng, TaskObserver* observer) {
   report_.matches = perception_.Match(report_.objects, report_.holes, p_.global_matching);
   report_.matches.resize(report_.objects.size(), -1);
   placed_.assign(report_.objects.size(), false);
+  in_box_.clear();
   if (observer_) observer_->OnEvent(TaskEvent::kOverviewsDone, setup);
 
   // Every object in a random order.
@@ -618,6 +752,20 @@ TaskReport KittingTask::Run(Rng& rng, TaskObserver* observer) {
     if (a.hole >= 0) a.hole_centroid_W = report_.holes[a.hole].centroid_W;
     a.t_start_s = hw_.clock->Now();
     Attempt(a.object, a);
+    // Dropped on the way (the hand's status says so): look for it where it was and try again.
+    for (int r = 0; r < p_.max_pick_retries && a.status == AttemptStatus::kGraspLost &&
+                    (a.stage == "lift" || a.stage == "carry");
+         ++r) {
+      KITTWIN_LOG(kInfo, "object " << a.object << " was lost at " << a.stage << "; trying again");
+      motion_.SetHeld(std::nullopt, Pose::Identity());
+      Open();
+      placed_[a.object] = false;
+      ++a.retries;
+      a.status = AttemptStatus::kPlaced;
+      a.stage.clear();
+      a.message.clear();
+      Attempt(a.object, a);
+    }
     if (a.status != AttemptStatus::kPlaced) {
       // Whatever happened, do not carry a part on to the next one.
       motion_.SetHeld(std::nullopt, Pose::Identity());

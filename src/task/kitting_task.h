@@ -53,6 +53,7 @@ struct AttemptReport {
   int plans = 0, replans = 0;  // plans made; extra ones after a failed plan or check
   int grasps = 0;              // closings of the gripper on this object
   int corrections = 0;         // closed-loop re-placements
+  int retries = 0;             // attempts made again after the part was lost on the way
   std::optional<Eigen::Vector2d> slip_measured_W;  // centroid shift of the last release, W xy
   double place_rotation_rad = 0;                   // ICP rotation applied
   Eigen::Vector2d place_target_W = Eigen::Vector2d::Zero();  // where the tool released
@@ -105,12 +106,19 @@ class KittingTask {
   PosedFrame Look(const std::string& step);
   std::optional<Blob> Nearest(const std::vector<Blob>& blobs, const Eigen::Vector2d& p) const;
   bool Close();
-  void Open();
+  // Opens the hand. `in_box`: letting go of a part over its pocket, where the parts placed before
+  // stand close around and the fingers' sweep (not only where they end) may reach them: only
+  // box_release_margin counts beyond the contact, when placed_as_obstacles is on.
+  void Open(bool in_box = false);
+  // With check_hold: true if at least two fingers report contact (gDT 2); else the attempt is
+  // marked grasp lost at `stage` and false returned.
+  bool StillHolding(AttemptReport& a, const std::string& stage);
   /// The finger position the hand opens to from now on, and the reaches that go with it.
   void SetOpening(int position);
   /// Preshape (improved): the widest opening, and finger A's side (*yaw or *yaw + pi), whose
   /// grasp and approach poses above `target` are free with the target itself an obstacle.
-  void ChooseOpening(int obj, const Blob& target, double support_z, const Eigen::Vector2d& xy,
+  // True when an opening (and finger side) clears the perceived scene (or preshape is off).
+  bool ChooseOpening(int obj, const Blob& target, double support_z, const Eigen::Vector2d& xy,
                      double* yaw);
   double CurrentYaw();
   /// Tool point height that keeps the open fingertips approach_height_m over a top at top_z.
@@ -138,10 +146,17 @@ class KittingTask {
   TaskObserver* observer_ = nullptr;
   TaskReport report_;
   std::vector<bool> placed_;
+  // What the camera saw standing out of the box where earlier attempts put their parts (a part
+  // taller than its pocket is deep stands proud of the plate): obstacles for the later attempts,
+  // whose open fingers would otherwise knock it out of its pocket.
+  std::vector<PerceivedObstacle> in_box_;
+  bool hide_in_box_ = false;  // SetObstacles leaves in_box_ out (a descent past them)
   double reach_open_ = 0.0, reach_close_ = 0.0;  // fingers beyond the tool point (Motion)
   int opening_ = 0;                              // finger position the hand opens to
   std::optional<hw::GripperMode> mode_;          // the gripper's mode, once set
   int contact_position_ = -1;                    // where the last close stopped (counts)
+  bool narrow_release_ = false;                  // the hand was last opened only just free
+  int hand_position_ = 0;                        // where Open() last put the fingers (counts)
   int obstacle_skip_ = -1;                       // the last SetObstacles arguments
   std::optional<PerceivedObstacle> obstacle_extra_;
   Rng planner_rng_{0};

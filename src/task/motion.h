@@ -31,6 +31,7 @@ struct PerceivedObstacle {
   std::string name;
   std::vector<Eigen::Vector2d> outline_W;
   double z_min_m = 0, z_max_m = 0;
+  double margin_m = -1;  // grown by this much; < 0: the planner's own obstacle margin
 };
 
 class Motion {

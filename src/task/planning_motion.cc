@@ -11,11 +11,16 @@ namespace {
 
 PlanOutcome FromStatus(planning::PlanStatus s) {
   switch (s) {
-    case planning::PlanStatus::kSolved: return PlanOutcome::kSolved;
-    case planning::PlanStatus::kNoPath: return PlanOutcome::kNoPath;
-    case planning::PlanStatus::kInvalidStart: return PlanOutcome::kInvalidStart;
-    case planning::PlanStatus::kInvalidGoal: return PlanOutcome::kInvalidGoal;
-    case planning::PlanStatus::kIkFailed: return PlanOutcome::kIkFailed;
+    case planning::PlanStatus::kSolved:
+      return PlanOutcome::kSolved;
+    case planning::PlanStatus::kNoPath:
+      return PlanOutcome::kNoPath;
+    case planning::PlanStatus::kInvalidStart:
+      return PlanOutcome::kInvalidStart;
+    case planning::PlanStatus::kInvalidGoal:
+      return PlanOutcome::kInvalidGoal;
+    case planning::PlanStatus::kIkFailed:
+      return PlanOutcome::kIkFailed;
   }
   return PlanOutcome::kNoPath;
 }
@@ -65,7 +70,8 @@ MotionPlan PlanningMotion::PlanTo(const robot::JointVector& q_start, const Pose&
   MotionPlan m;
   m.outcome = FromStatus(r.status);
   m.message = r.message;
-  if (r.status == planning::PlanStatus::kInvalidGoal || r.status == planning::PlanStatus::kInvalidStart) {
+  if (r.status == planning::PlanStatus::kInvalidGoal ||
+      r.status == planning::PlanStatus::kInvalidStart) {
     // Name what collides, for the attempt's note.
     const auto q = r.status == planning::PlanStatus::kInvalidStart
                        ? std::optional<robot::JointVector>(q_start)
@@ -84,13 +90,14 @@ MotionPlan PlanningMotion::PlanLine(const robot::JointVector& q_start, const Pos
     scene_->SetAllowed("held", "table", true);
     scene_->SetAllowed("held", "box", true);
   }
-  const planning::CartesianResult r =
-      planning::PlanCartesian(scene_.get(), kin_, q_start, X_WF * cell_.X_FT, cell_.X_FT, cartesian_);
+  const planning::CartesianResult r = planning::PlanCartesian(
+      scene_.get(), kin_, q_start, X_WF * cell_.X_FT, cell_.X_FT, cartesian_);
   MotionPlan m;
   m.outcome = FromStatus(r.status);
   m.message = r.message;
   if (!m.ok() && r.colliding) {
-    for (const auto& [a, b] : scene_->Collisions(*r.colliding)) m.message += " [" + a + " x " + b + "]";
+    for (const auto& [a, b] : scene_->Collisions(*r.colliding))
+      m.message += " [" + a + " x " + b + "]";
   }
   if (has_held_) {
     scene_->SetAllowed("held", "table", false);
@@ -117,7 +124,7 @@ void PlanningMotion::SetObstacles(const std::vector<PerceivedObstacle>& obstacle
     e.outline.outer = Ccw(o.outline_W);
     e.z_min_m = o.z_min_m;
     e.z_max_m = o.z_max_m;
-    e.margin_m = obstacle_margin_m_;
+    e.margin_m = o.margin_m >= 0 ? o.margin_m : obstacle_margin_m_;
     scene_->AddObstacle(e);
     obstacle_names_.push_back(o.name);
   }
@@ -157,10 +164,10 @@ void PlanningMotion::SetHeld(const std::optional<PerceivedObstacle>& held, const
   for (const auto& p : held->outline_W) {
     ring.push_back((X_FW * Eigen::Vector3d(p.x(), p.y(), held->z_min_m)).head<2>());
   }
-  const double z_top_F = (X_FW * Eigen::Vector3d(held->outline_W[0].x(), held->outline_W[0].y(),
-                                                 held->z_max_m)).z();
-  const double z_bottom_F = (X_FW * Eigen::Vector3d(held->outline_W[0].x(), held->outline_W[0].y(),
-                                                    held->z_min_m)).z();
+  const double z_top_F =
+      (X_FW * Eigen::Vector3d(held->outline_W[0].x(), held->outline_W[0].y(), held->z_max_m)).z();
+  const double z_bottom_F =
+      (X_FW * Eigen::Vector3d(held->outline_W[0].x(), held->outline_W[0].y(), held->z_min_m)).z();
   planning::ExtrudedObstacle e;
   e.name = "held";
   e.outline.outer = Ccw(ring);

@@ -55,6 +55,13 @@ StrategyParams StrategyParams::Build(const std::string& strategy, const ParamSet
     s.check_trajectories = true;
     s.max_replans = 4;
     s.closed_loop_place = true;
+    s.placed_as_obstacles = true;
+    s.max_release_raise_m = 0.012;
+    s.box_release_margin = 25;
+    s.max_regrasp_raise_m = 0.012;
+    s.check_hold = true;
+    s.max_relooks = 2;
+    s.max_pick_retries = 2;
     s.max_place_corrections = 4;
     s.preshape_fingers = true;
     s.preshape_turn_step_rad = 15 * M_PI / 180;
@@ -72,6 +79,9 @@ StrategyParams StrategyParams::Build(const std::string& strategy, const ParamSet
   s.check_trajectories = p.Bool("check_trajectories", s.check_trajectories);
   s.max_replans = p.Int("max_replans", s.max_replans, 0, 50);
   s.closed_loop_place = p.Bool("closed_loop_place", s.closed_loop_place);
+  s.placed_as_obstacles = p.Bool("placed_as_obstacles", s.placed_as_obstacles);
+  s.placed_margin_m = p.Double("placed_margin_m", s.placed_margin_m, -1.0, 0.05);
+  s.max_release_raise_m = p.Double("max_release_raise_m", s.max_release_raise_m, 0.0, 0.05);
   s.max_place_corrections = p.Int("max_place_corrections", s.max_place_corrections, 0, 10);
   s.preshape_fingers = p.Bool("preshape_fingers", s.preshape_fingers);
   s.approach_position = p.Int("approach_position", s.approach_position, 0, 254);
@@ -81,6 +91,11 @@ StrategyParams StrategyParams::Build(const std::string& strategy, const ParamSet
   s.preshape_max_turn_rad =
       p.Double("preshape_max_turn_rad", s.preshape_max_turn_rad, 0.0, M_PI / 2);
   s.release_margin = p.Int("release_margin", s.release_margin, 0, 255);
+  s.box_release_margin = p.Int("box_release_margin", s.box_release_margin, 0, 255);
+  s.max_regrasp_raise_m = p.Double("max_regrasp_raise_m", s.max_regrasp_raise_m, 0.0, 0.05);
+  s.check_hold = p.Bool("check_hold", s.check_hold);
+  s.max_relooks = p.Int("max_relooks", s.max_relooks, 0, 2);
+  s.max_pick_retries = p.Int("max_pick_retries", s.max_pick_retries, 0, 10);
   s.escape_up = p.Bool("escape_up", s.escape_up);
   s.seated_check = p.Bool("seated_check", s.seated_check);
   s.seated_margin_m = p.Double("seated_margin_m", s.seated_margin_m, 0.0, 0.05);

@@ -23,9 +23,17 @@ struct StrategyParams {
   int max_replans = 0;
   bool closed_loop_place = false;  // look at the placed part and correct it
   int max_place_corrections = 0;
+  bool placed_as_obstacles = false;  // what stands out of the box where parts went is an obstacle
+  double placed_margin_m = -1;       //   grown by this (< 0: planning.obstacle_margin_m)
+  double max_release_raise_m = 0.0;  // when the fingers would meet one: release higher, up to this
+  double max_regrasp_raise_m = 0.0;  //   and a correction's grasp higher over the plate, up to this
+  int max_relooks = 0;       // close look found nothing: look again with the hand turned 90 degrees
+  bool check_hold = false;   // after the lift and the hole's look: do the fingers still hold it?
+  int max_pick_retries = 0;  // a part lost on the way: look where it was and try it again
   bool preshape_fingers = false;  // open the hand only as wide as the perceived scene allows:
   int approach_position = 150;    //   the widest of open_position, +preshape_step, ... up to
   int release_margin = 60;        // a release opens this many counts beyond the contact
+  int box_release_margin = 60;    //   (over its pocket, with placed_as_obstacles: this many)
   int preshape_step = 15;         //   approach_position whose grasp pose is collision-free with
                                   //   the target part itself an obstacle (else open_position)
   double preshape_turn_step_rad = 0.0;  // no opening clears: turn the grasp off the axis by

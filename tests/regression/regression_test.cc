@@ -20,6 +20,7 @@ struct Case {
   int iterations = 0;
   uint64_t seed = 0;
   double min_matching = 0, min_overall = 0;
+  double min_overall_at_end = 0;  // optional: the kit at the end (knocked-out parts not counted)
   int max_planner_failures = 0;
 };
 
@@ -36,6 +37,7 @@ std::vector<Case> Cases() {
     c.min_matching = n["min_matching"].as<double>();
     c.min_overall = n["min_overall"].as<double>();
     c.max_planner_failures = n["max_planner_failures"].as<int>();
+    if (n["min_overall_at_end"]) c.min_overall_at_end = n["min_overall_at_end"].as<double>();
     out.push_back(c);
   }
   return out;
@@ -60,16 +62,22 @@ TEST_P(RegressionTest, RatesStayAboveTheirFloors) {
   const double overall = s["overall"]["rate"].get<double>();
   const int planner = s["planner_failures"].get<int>();
   const int broken = s["failures"]["broken"].get<int>();
-  std::printf("%s: matching %d/%d, overall %d/%d (%.3f), grasp+place %d/%d, planner failures %d, "
-              "failures %s\n",
-              c.name.c_str(), s["matching"]["correct"].get<int>(), s["matching"]["total"].get<int>(),
-              s["overall"]["success"].get<int>(), s["overall"]["attempts"].get<int>(), overall,
-              s["grasp_place"]["success"].get<int>(), s["grasp_place"]["attempts"].get<int>(),
-              planner, s["failures"].dump().c_str());
+  const double at_end = s["overall_at_end"]["rate"].get<double>();
+  std::printf(
+      "%s: matching %d/%d, overall %d/%d (%.3f), at the end %d/%d (%.3f, %d knocked out), "
+      "grasp+place %d/%d, planner failures %d, failures %s\n",
+      c.name.c_str(), s["matching"]["correct"].get<int>(), s["matching"]["total"].get<int>(),
+      s["overall"]["success"].get<int>(), s["overall"]["attempts"].get<int>(), overall,
+      s["overall_at_end"]["success"].get<int>(), s["overall_at_end"]["attempts"].get<int>(), at_end,
+      s["disturbed"].get<int>(), s["grasp_place"]["success"].get<int>(),
+      s["grasp_place"]["attempts"].get<int>(), planner, s["failures"].dump().c_str());
   EXPECT_EQ(s["iterations"].get<int>(), c.iterations);
   EXPECT_EQ(broken, 0) << "iterations that threw (see attempts.jsonl)";
   EXPECT_GE(matching, c.min_matching) << c.name << ": matching rate dropped below its floor";
   EXPECT_GE(overall, c.min_overall) << c.name << ": overall success dropped below its floor";
+  EXPECT_GE(at_end, c.min_overall_at_end)
+      << c.name
+      << ": the kit at the end (placed parts still in their pockets) dropped below its floor";
   EXPECT_LE(planner, c.max_planner_failures) << c.name << ": more planner failures than allowed";
 }
 

@@ -140,6 +140,95 @@ TEST(KittingTask, NarrowPartsAreGraspedInPinchMode) {
   EXPECT_EQ(paper.motion.finger_modes.size(), 1u);
 }
 
+// improved: a placed part that stands proud of the plate (30 mm tall in a 15 mm pocket) is an
+// obstacle for the attempts after it, and over its pocket the hand opens only
+// box_release_margin counts beyond the contact; paper keeps neither.
+TEST(KittingTask, PlacedPartsAreObstaclesAndTheBoxReleaseIsNarrow) {
+  Fixture f;
+  const TaskReport r = f.Run("improved");
+  ASSERT_EQ(r.attempts.size(), 3u);
+  for (const AttemptReport& a : r.attempts) ASSERT_EQ(a.status, AttemptStatus::kPlaced) << a.stage;
+  for (size_t k = 0; k + 1 < r.attempts.size(); ++k) {  // the last one is placed after all others
+    EXPECT_EQ(f.motion.obstacle_names.count("placed_" + std::to_string(r.attempts[k].object)), 1u)
+        << "object " << r.attempts[k].object;
+  }
+  EXPECT_EQ(f.motion.obstacle_names.count("placed_" + std::to_string(r.attempts.back().object)),
+            0u);
+  const StrategyParams p = StrategyParams::FromParamSet("improved", {});
+  const int narrow = f.gripper.contact_position - p.box_release_margin;
+  EXPECT_LT(p.box_release_margin, p.release_margin);
+  // One release over a pocket per attempt (the fake places exactly, so no corrections).
+  EXPECT_EQ(std::count(f.gripper.commands.begin(), f.gripper.commands.end(), narrow), 3);
+
+  Fixture paper;
+  paper.Run("paper");
+  for (const auto& n : paper.motion.obstacle_names)
+    EXPECT_EQ(n.rfind("placed_", 0), std::string::npos) << n;
+  EXPECT_EQ(std::count(paper.gripper.commands.begin(), paper.gripper.commands.end(), narrow), 0);
+}
+
+// improved: the hand's status after the lift says the part fell out; the task looks for it where
+// it was and tries again (max_pick_retries); without retries the attempt is a lost grasp at the
+// lift, and paper (no check_hold) carries the empty hand on and "places" nothing.
+TEST(KittingTask, APartDroppedOnTheWayIsFoundAndTriedAgain) {
+  Fixture f;
+  f.world.drop_after_closing = {{1, 2}};  // object 1's final grasp (one measuring grasp before)
+  const TaskReport r = f.Run("improved");
+  for (const AttemptReport& a : r.attempts) {
+    EXPECT_EQ(a.status, AttemptStatus::kPlaced) << a.object << " " << a.stage;
+    EXPECT_EQ(a.retries, a.object == 1 ? 1 : 0) << a.object;
+    EXPECT_EQ(a.grasps, a.object == 1 ? 4 : 2) << a.object;
+  }
+  for (int i = 0; i < 3; ++i) EXPECT_LT(f.world.PositionError(i, i), 1e-6) << i;
+
+  Fixture once;
+  once.world.drop_after_closing = {{1, 2}};
+  ParamSet no_retry;
+  no_retry.Set("max_pick_retries", "0");
+  for (const AttemptReport& a : once.Run("improved", 1, no_retry).attempts) {
+    if (a.object != 1) continue;
+    EXPECT_EQ(a.status, AttemptStatus::kGraspLost);
+    EXPECT_EQ(a.stage, "lift");
+    EXPECT_EQ(a.retries, 0);
+  }
+  EXPECT_GT(once.world.PositionError(1, 1), 0.05);
+
+  Fixture paper;
+  paper.world.drop_after_closing = {{1, 2}};
+  for (const AttemptReport& a : paper.Run("paper").attempts) {
+    EXPECT_EQ(a.status, AttemptStatus::kPlaced);  // it does not know
+  }
+  EXPECT_GT(paper.world.PositionError(1, 1), 0.05);
+}
+
+// improved: a close look that does not find the object (the arm's own links in the wrist
+// camera's view) is made again with the hand turned a quarter turn, then the other way.
+TEST(KittingTask, AHiddenObjectIsLookedAtAgainWithTheHandTurned) {
+  Fixture f;
+  f.perception.hidden = 1;
+  f.perception.hide_looks = 2;
+  for (const AttemptReport& a : f.Run("improved").attempts)
+    EXPECT_EQ(a.status, AttemptStatus::kPlaced) << a.object << " " << a.stage;
+  ASSERT_EQ(f.perception.hidden_yaws.size(), 2u);
+  EXPECT_NEAR(
+      std::abs(std::remainder(f.perception.hidden_yaws[1] - f.perception.hidden_yaws[0], 2 * M_PI)),
+      M_PI / 2, 1e-6);
+
+  Fixture hidden;  // hidden from all three looks: not seen, and the others still placed
+  hidden.perception.hidden = 1;
+  hidden.perception.hide_looks = 3;
+  for (const AttemptReport& a : hidden.Run("improved").attempts) {
+    EXPECT_EQ(a.status, a.object == 1 ? AttemptStatus::kNotSeen : AttemptStatus::kPlaced);
+  }
+  EXPECT_EQ(hidden.perception.hidden_yaws.size(), 3u);
+
+  Fixture paper;  // no second look
+  paper.perception.hidden = 1;
+  paper.perception.hide_looks = 1;
+  for (const AttemptReport& a : paper.Run("paper").attempts)
+    EXPECT_EQ(a.status, a.object == 1 ? AttemptStatus::kNotSeen : AttemptStatus::kPlaced);
+}
+
 TEST(KittingTask, APlannerFailureEndsOneAttemptOnlyAndReplanningRecovers) {
   {
     Fixture f;

@@ -9,6 +9,7 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <set>
 #include <vector>
 
 #include "hw/arm.h"
@@ -30,7 +31,7 @@ struct FakeWorld {
     double yaw = 0;
     Eigen::Vector2d size{0.06, 0.03};  // rectangle, x along its yaw
     double height = 0.03;
-    double z = 0;                      // bottom
+    double z = 0;  // bottom
     bool held = false;
     Eigen::Vector2d offset_T = Eigen::Vector2d::Zero();  // centroid in the tool frame (xy)
     double yaw_T = 0;                                    // yaw relative to the tool
@@ -53,6 +54,14 @@ struct FakeWorld {
   std::map<std::pair<int, int>, Eigen::Vector2d> release_error;
   std::map<int, int> releases;
   std::vector<int> never_grasp;  // objects the fingers slide off
+  // Object i falls out of the hand where it was grasped at the first motion after its n-th
+  // closing (the fingers then close on past it).
+  std::set<std::pair<int, int>> drop_after_closing;
+  bool AnyHeld() const {
+    for (const Obj& o : objects)
+      if (o.held) return true;
+    return false;
+  }
   Pose X_WT = Pose::Identity();  // the tool point, kept up to date by the arm
 
   std::vector<Eigen::Vector2d> Outline(const Eigen::Vector2d& xy, double yaw,
@@ -71,8 +80,14 @@ struct FakeWorld {
   Eigen::Vector2d ToolXy() const { return X_WT.translation().head<2>(); }
   // Held objects follow the tool.
   void Follow() {
-    for (Obj& o : objects) {
+    for (size_t i = 0; i < objects.size(); ++i) {
+      Obj& o = objects[i];
       if (!o.held) continue;
+      if (drop_after_closing.erase({static_cast<int>(i), o.closings}) > 0) {
+        o.held = false;
+        o.z = table_z;
+        continue;
+      }
       o.xy = ToolXy() + Eigen::Rotation2Dd(ToolYaw()) * o.offset_T;
       o.yaw = ToolYaw() + o.yaw_T;
     }
@@ -182,6 +197,8 @@ class MockGripper : public hw::Gripper {
   explicit MockGripper(FakeWorld& w) : w_(w) {}
   int closings = 0;
   std::vector<hw::GripperMode> modes_at_closing;
+  std::vector<int> commands;       // every commanded position, in order
+  uint8_t contact_position = 120;  // where the fingers stop on a part (gPO)
 
  protected:
   bool DoActivate(double) override {
@@ -190,14 +207,26 @@ class MockGripper : public hw::Gripper {
     return true;
   }
   void DoSetMode(hw::GripperMode m) override { st_.gMOD = static_cast<uint8_t>(m); }
-  void DoCommand(uint8_t position, uint8_t, uint8_t) override { target_ = position; }
-  hw::GripperStatus DoGetStatus() override { return st_; }
+  void DoCommand(uint8_t position, uint8_t, uint8_t) override {
+    target_ = position;
+    commands.push_back(position);
+  }
+  hw::GripperStatus DoGetStatus() override {
+    if (st_.gSTA == 2 && !w_.AnyHeld()) {  // the part fell out: the fingers closed on
+      for (int i = 0; i < 3; ++i) st_.gDT[i] = 3;
+      st_.gSTA = 3;
+    }
+    return st_;
+  }
   hw::GripperStatus DoWaitForMotion(double) override {
     if (target_ > 200) {  // a closing command (opening and pre-shaping are below)
       ++closings;
       modes_at_closing.push_back(static_cast<hw::GripperMode>(st_.gMOD));
       const bool held = w_.Close();
-      for (int i = 0; i < 3; ++i) st_.gDT[i] = held ? 2 : 3;
+      for (int i = 0; i < 3; ++i) {
+        st_.gDT[i] = held ? 2 : 3;
+        st_.gPO[i] = held ? contact_position : target_;
+      }
       st_.gSTA = held ? 2 : 3;
     } else {
       w_.Open();
@@ -243,12 +272,23 @@ class MockPerception : public Perception {
   std::optional<bool> last_global;
   std::optional<bool> last_robust;
   int ids = 0;
+  // Object `hidden` is not seen by the next `hide_looks` looks from straight above it (the arm
+  // in the view); the camera's yaw of each of those looks is kept.
+  int hidden = -1, hide_looks = 0;
+  std::vector<double> hidden_yaws;
 
   std::vector<Blob> Objects(const PosedFrame& f) override {
     std::vector<Blob> out;
     const Eigen::Vector2d c = f.X_WC.translation().head<2>();
-    for (const auto& o : w_.objects) {
+    for (size_t i = 0; i < w_.objects.size(); ++i) {
+      const auto& o = w_.objects[i];
       if (o.held || (o.xy - c).norm() > 0.35) continue;
+      if (static_cast<int>(i) == hidden && hide_looks > 0 && (o.xy - c).norm() < 0.02) {
+        --hide_looks;
+        const Eigen::Matrix3d& R = f.X_WC.linear();
+        hidden_yaws.push_back(std::atan2(R(1, 0), R(0, 0)));
+        continue;
+      }
       Blob b;
       b.outline_W = w_.Outline(o.xy, o.yaw, o.size);
       b.centroid_W = o.xy;
@@ -340,12 +380,17 @@ class MockMotion : public Motion {
     return Plan(q, X_WF);
   }
   bool Check(const robot::JointTrajectory& t) override {
-    if (std::find(free_ends.begin(), free_ends.end(), t.q.back()[0]) == free_ends.end()) return true;
+    if (std::find(free_ends.begin(), free_ends.end(), t.q.back()[0]) == free_ends.end())
+      return true;
     ++check_calls;
     return std::find(fail_check_calls.begin(), fail_check_calls.end(), check_calls) ==
            fail_check_calls.end();
   }
-  void SetObstacles(const std::vector<PerceivedObstacle>& o) override { obstacles = o.size(); }
+  void SetObstacles(const std::vector<PerceivedObstacle>& o) override {
+    obstacles = o.size();
+    for (const auto& x : o) obstacle_names.insert(x.name);
+  }
+  std::set<std::string> obstacle_names;  // every obstacle name ever set
   void SetHeld(const std::optional<PerceivedObstacle>& h, const Pose&) override {
     held = h.has_value();
   }
