@@ -24,6 +24,7 @@ struct GripperStatus {
   std::array<uint8_t, 4> gPO{};   // actual position
   std::array<uint8_t, 4> gCU{};   // current
   bool InContact() const;         // any finger stopped by contact while closing
+  int FingersInContact() const;   // fingers A, B, C stopped by contact while closing (gDT 2)
 };
 
 class Gripper {

@@ -190,22 +190,18 @@ bool KittingTask::Close() {
   hw_.gripper->WaitForMotion(3.0);
   if (p_.settle_s > 0) hw_.clock->Sleep(p_.settle_s);
   const hw::GripperStatus st = hw_.gripper->GetStatus();
-  int contact = 0;
-  for (int i = 0; i < 3; ++i) contact += st.gDT[i] == 2 ? 1 : 0;
   KITTWIN_LOG(kDebug, "closed from " << opening_ << ": gSTA " << int(st.gSTA) << " gDT "
                                      << int(st.gDT[0]) << int(st.gDT[1]) << int(st.gDT[2])
                                      << " gPO " << int(st.gPO[0]) << " " << int(st.gPO[1]) << " "
                                      << int(st.gPO[2]));
   contact_position_ = std::min({st.gPO[0], st.gPO[1], st.gPO[2]});
-  return contact >= 2;
+  return st.FingersInContact() >= 2;
 }
 
 bool KittingTask::StillHolding(AttemptReport& a, const std::string& stage) {
   if (!p_.check_hold) return true;
   const hw::GripperStatus st = hw_.gripper->GetStatus();
-  int contact = 0;
-  for (int i = 0; i < 3; ++i) contact += st.gDT[i] == 2 ? 1 : 0;
-  if (contact >= 2) return true;
+  if (st.FingersInContact() >= 2) return true;
   KITTWIN_LOG(kDebug, "after " << stage << ": gDT " << int(st.gDT[0]) << int(st.gDT[1])
                                << int(st.gDT[2]) << " gPO " << int(st.gPO[0]) << " "
                                << int(st.gPO[1]) << " " << int(st.gPO[2])
@@ -214,6 +210,10 @@ bool KittingTask::StillHolding(AttemptReport& a, const std::string& stage) {
   a.stage = stage;
   a.message = "the fingers closed past the part: it is not in the hand";
   return false;
+}
+
+int KittingTask::BoxReleasePosition() const {
+  return std::max(p_.open_position, contact_position_ - p_.box_release_margin);
 }
 
 void KittingTask::SetOpening(int position) {
@@ -281,8 +281,9 @@ void KittingTask::Open(bool in_box) {
   if (contact_position_ >= 0) {
     const Pose X_WF = cell_.X_WR * hw_.arm->GetState().X_BF;
     const bool narrow = in_box && p_.placed_as_obstacles;
-    const int just_free = std::max(
-        p_.open_position, contact_position_ - (narrow ? p_.box_release_margin : p_.release_margin));
+    const int just_free = narrow
+                              ? BoxReleasePosition()
+                              : std::max(p_.open_position, contact_position_ - p_.release_margin);
     const int widest = narrow ? just_free : std::min(open, just_free);
     narrow_release_ = narrow_release_ || narrow;
     open = widest;  // nothing free: the widest, and the next move's start check says why
@@ -542,8 +543,7 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
     // The planner's hand, which kept the opening it grasped from, is as open as the release
     // will be: the fingers must clear the parts placed around the pocket there.
     if (p_.placed_as_obstacles && contact_position_ >= 0) {
-      motion_.SetFingerPosition(
-          std::max(p_.open_position, contact_position_ - p_.box_release_margin));
+      motion_.SetFingerPosition(BoxReleasePosition());
     }
     if (Move m =
             MoveFree(FlangeForTool({xy.x(), xy.y(), z + p_.approach_height_m}, yaw, cell_.X_FT), &a,
@@ -595,12 +595,13 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
   // Where the part stands now, as far as the camera knows: the last check's blob, else the
   // hole's outline up to the top a part of this height would have in it.
   std::optional<PerceivedObstacle> in_box;
+  auto stands = [&](const std::vector<Eigen::Vector2d>& outline, double z_min, double z_max) {
+    in_box = PerceivedObstacle{"placed_" + std::to_string(obj), outline, z_min, z_max,
+                               p_.placed_margin_m};
+  };
   auto in_its_hole = [&] {
     const double proud_z = hole.top_z_W - std::abs(hole.step_m) + height;
-    if (proud_z > hole.top_z_W) {
-      in_box = PerceivedObstacle{"placed_" + std::to_string(obj), hole.outline_W, hole.top_z_W,
-                                 proud_z, p_.placed_margin_m};
-    }
+    if (proud_z > hole.top_z_W) stands(hole.outline_W, hole.top_z_W, proud_z);
   };
   in_its_hole();
 
@@ -615,11 +616,7 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
       }
       std::optional<Blob> seen = Nearest(perception_.Objects(Look("check_place")), hole.centroid_W);
       in_box.reset();
-      if (seen) {
-        in_box = PerceivedObstacle{"placed_" + std::to_string(obj), seen->outline_W,
-                                   hole.top_z_W - std::abs(hole.step_m), seen->top_z_W,
-                                   p_.placed_margin_m};
-      }
+      if (seen) stands(seen->outline_W, hole.top_z_W - std::abs(hole.step_m), seen->top_z_W);
       if (!seen) {
         KITTWIN_LOG(kDebug, "check place of object " << obj << ": nothing seen at the hole");
         break;  // nothing stands out of the pocket

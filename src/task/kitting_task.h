@@ -113,6 +113,8 @@ class KittingTask {
   // With check_hold: true if at least two fingers report contact (gDT 2); else the attempt is
   // marked grasp lost at `stage` and false returned.
   bool StillHolding(AttemptReport& a, const std::string& stage);
+  // Where a release over a pocket opens to: box_release_margin counts beyond the contact.
+  int BoxReleasePosition() const;
   /// The finger position the hand opens to from now on, and the reaches that go with it.
   void SetOpening(int position);
   /// Preshape (improved): the widest opening, and finger A's side (*yaw or *yaw + pi), whose
