@@ -3,10 +3,12 @@
 #include <btBulletCollisionCommon.h>
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 #include <set>
-#include <cmath>
 #include <sstream>
+#include <string_view>
+#include <unordered_map>
 
 #include "common/error.h"
 #include "common/log.h"
@@ -75,10 +77,16 @@ struct CollisionScene::Impl {
   // Checked pairs, movable-vs-static first (the likeliest hits when planning near the table).
   void RebuildPairs() {
     FreePairs();
-    const int n = static_cast<int>(objects.size());
+    // Removed objects leave empty slots (ids stay stable), and the task replaces the gripper and
+    // the obstacles many times per iteration: loop over the live objects only.
+    std::vector<int> live;
+    for (size_t i = 0; i < objects.size(); ++i)
+      if (objects[i]) live.push_back(static_cast<int>(i));
+    const int n = static_cast<int>(live.size());
     for (int pass = 0; pass < 2; ++pass)
-      for (int i = 0; i < n; ++i)
-        for (int j = i + 1; j < n; ++j) {
+      for (int li = 0; li < n; ++li)
+        for (int lj = li + 1; lj < n; ++lj) {
+          const int i = live[li], j = live[lj];
           if (!Checked(i, j)) continue;
           const bool has_static =
               objects[i]->kind == Kind::kStatic || objects[j]->kind == Kind::kStatic;
@@ -102,11 +110,19 @@ struct CollisionScene::Impl {
   }
 
   void RebuildAllowedIds() {
+    // One name -> id map per rebuild (the first object of a name, as Find): the task rebuilds
+    // the scene's obstacles before most plans, and a linear Find per allowed pair cost ~6 % of a
+    // benchmark run.
+    std::unordered_map<std::string_view, int> id_of;
+    id_of.reserve(objects.size());
+    for (size_t i = 0; i < objects.size(); ++i)
+      if (objects[i]) id_of.emplace(objects[i]->name, static_cast<int>(i));
     allowed_ids.clear();
     for (const auto& [a, b] : allowed_names) {
-      const int ia = Find(a), ib = Find(b);
-      if (ia >= 0 && ib >= 0) allowed_ids.insert(ia < ib ? std::make_pair(ia, ib)
-                                                         : std::make_pair(ib, ia));
+      const auto ia = id_of.find(a), ib = id_of.find(b);
+      if (ia == id_of.end() || ib == id_of.end()) continue;
+      allowed_ids.insert(ia->second < ib->second ? std::make_pair(ia->second, ib->second)
+                                                 : std::make_pair(ib->second, ia->second));
     }
     RebuildPairs();
   }
