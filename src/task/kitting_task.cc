@@ -574,6 +574,18 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
       hide_in_box_ = false;
       SetObstacles(obstacle_skip_, obstacle_extra_);
     }
+    // No height clears the placed parts (they are perceived with the planner's margin, and the
+    // closed fingers wrap the held part): descend past them rather than give up on the part.
+    if (!down.ok() && !past_placed && !in_box_.empty() && p_.release_past_placed) {
+      KITTWIN_LOG(kDebug, "descend to " << z << " m: no height up to " << p_.max_release_raise_m
+                                        << " m clears the placed parts; past them");
+      hide_in_box_ = true;
+      SetObstacles(obstacle_skip_, obstacle_extra_);
+      down = motion_.PlanLine(q, FlangeForTool({xy.x(), xy.y(), z}, yaw, cell_.X_FT));
+      ++a.plans;
+      hide_in_box_ = false;
+      SetObstacles(obstacle_skip_, obstacle_extra_);
+    }
     if (!down.ok()) {
       a.status = AttemptStatus::kPlanner;
       a.planner = down.outcome;

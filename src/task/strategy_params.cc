@@ -59,6 +59,7 @@ StrategyParams StrategyParams::Build(const std::string& strategy, const ParamSet
     s.max_release_raise_m = 0.012;
     s.box_release_margin = 25;
     s.max_regrasp_raise_m = 0.012;
+    s.release_past_placed = true;
     s.check_hold = true;
     s.max_relooks = 2;
     s.max_pick_retries = 2;
@@ -93,6 +94,7 @@ StrategyParams StrategyParams::Build(const std::string& strategy, const ParamSet
   s.release_margin = p.Int("release_margin", s.release_margin, 0, 255);
   s.box_release_margin = p.Int("box_release_margin", s.box_release_margin, 0, 255);
   s.max_regrasp_raise_m = p.Double("max_regrasp_raise_m", s.max_regrasp_raise_m, 0.0, 0.05);
+  s.release_past_placed = p.Bool("release_past_placed", s.release_past_placed);
   s.check_hold = p.Bool("check_hold", s.check_hold);
   s.max_relooks = p.Int("max_relooks", s.max_relooks, 0, 2);
   s.max_pick_retries = p.Int("max_pick_retries", s.max_pick_retries, 0, 10);

@@ -27,6 +27,7 @@ struct StrategyParams {
   double placed_margin_m = -1;       //   grown by this (< 0: planning.obstacle_margin_m)
   double max_release_raise_m = 0.0;  // when the fingers would meet one: release higher, up to this
   double max_regrasp_raise_m = 0.0;  //   and a correction's grasp higher over the plate, up to this
+  bool release_past_placed = false;  //   no height clears them: descend past them all the same
   int max_relooks = 0;       // close look found nothing: look again with the hand turned 90 degrees
   bool check_hold = false;   // after the lift and the hole's look: do the fingers still hold it?
   int max_pick_retries = 0;  // a part lost on the way: look where it was and try it again

@@ -312,6 +312,70 @@ TEST(SimGripper, ReportsContactWhenClosingOnAPart) {
   EXPECT_GT(r.closure_mm + r.closure_deg, 0.0);
 }
 
+// A joint-space move from q0 to q1 on one synchronised trapezoid (vmax rad/s, amax rad/s^2 on
+// the joint that moves most), sampled at 125 Hz as the planner's trajectories are.
+robot::JointTrajectory JointMove(const robot::JointVector& q0, const robot::JointVector& q1,
+                                 double vmax, double amax) {
+  const double d = (q1 - q0).cwiseAbs().maxCoeff();
+  const double ta = std::min(vmax / amax, std::sqrt(d / amax));
+  const double v = amax * ta, T = 2 * ta + (d - amax * ta * ta) / v;
+  robot::JointTrajectory tr;
+  for (int n = 0;; ++n) {
+    const double t = std::min(n * 0.008, T);
+    double sd, vd;
+    if (t < ta)
+      sd = 0.5 * amax * t * t, vd = amax * t;
+    else if (t > T - ta)
+      sd = d - 0.5 * amax * (T - t) * (T - t), vd = amax * (T - t);
+    else
+      sd = 0.5 * amax * ta * ta + v * (t - ta), vd = v;
+    tr.t_s.push_back(t);
+    tr.q.push_back(q0 + (q1 - q0) * (sd / d));
+    tr.qd.push_back((q1 - q0) * (vd / d));
+    if (t >= T) break;
+  }
+  return tr;
+}
+
+// A motion that ends while the fingers squeeze a part settles (the flange within 0.02 mm and
+// 1e-4 rad of the last knot) soon after the trajectory's end instead of waiting for the 2 s
+// timeout: the squeeze leaves the wrist joints a steady few 1e-5 rad off (0.01 mm at the tool),
+// which a joint-space 2e-5 rad criterion waited out in 1 of 15 of the benchmark's motions.
+TEST(SimGripper, AMotionWithAPartInTheHandSettlesWithoutTheTimeout) {
+  const scene::Scene& s = S();
+  for (const int i : {0, 2, 6}) {
+    Rig rig(s, PartAt(s, i, 0.65, -0.25, 0.0), {i});
+    const auto axes = geometry::ComputePrincipalAxes(s.parts[i].footprint);
+    const Eigen::Vector2d c = Eigen::Vector2d(0.65, -0.25) + axes.centroid;
+    const Pose X_above = DownTool(Eigen::Vector3d(c.x(), c.y(), s.table_top_z() + 0.3),
+                                  axes.major_angle_rad + M_PI / 2);
+    rig.StartAt(X_above);
+    Pose X_grasp = X_above;
+    X_grasp.translation().z() = s.table_top_z() + FingerReach() + 0.006;
+    ASSERT_TRUE(rig.MoveTo(X_grasp, 0.25, 1.0).ok());
+    SimGripper& g = rig.cell->gripper();
+    g.Command(255, 128, GraspForce());
+    ASSERT_TRUE(g.WaitForMotion(5.0).InContact());
+    rig.cell->clock().Sleep(0.3);
+    ASSERT_TRUE(rig.MoveTo(X_above, 0.5, 2.0).ok());
+    const robot::JointVector q0 = rig.cell->arm().JointPositions();
+    robot::JointVector d;
+    d << 0.6, 0.1, -0.15, 0.05, 0.0, -1.2;  // to the box, turning the part onto its hole
+    for (const robot::JointVector& q1 : {robot::JointVector(q0 + d), q0}) {
+      const robot::JointTrajectory tr = JointMove(rig.cell->arm().JointPositions(), q1, 2.0, 3.0);
+      const double t0 = rig.cell->clock().Now();
+      ASSERT_TRUE(rig.cell->arm().Execute(tr).ok());
+      const double waited = rig.cell->clock().Now() - t0 - tr.duration_s();
+      const robot::JointVector e = rig.cell->arm().JointPositions() - q1;
+      std::printf("%s: settled %.3f s after the trajectory, joints off by up to %.1e rad\n",
+                  s.parts[i].name.c_str(), waited, e.cwiseAbs().maxCoeff());
+      EXPECT_LT(waited, 0.5) << s.parts[i].name;
+      EXPECT_LT(e.cwiseAbs().maxCoeff(), 2e-4) << s.parts[i].name;
+      EXPECT_TRUE(g.GetStatus().InContact()) << s.parts[i].name;
+    }
+  }
+}
+
 // Every part stays in the hand (not dropped, still in contact) after the 20 cm lift and the
 // 50 cm carry at 1 m/s; the slip per part is printed. This is weaker than the bound,
 // which the next (disabled) test asserts.

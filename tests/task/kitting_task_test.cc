@@ -167,6 +167,29 @@ TEST(KittingTask, PlacedPartsAreObstaclesAndTheBoxReleaseIsNarrow) {
   EXPECT_EQ(std::count(paper.gripper.commands.begin(), paper.gripper.commands.end(), narrow), 0);
 }
 
+// improved: where no release height clears the parts placed around a pocket (here every line
+// into the box meets them), the part is lowered past them rather than given up
+// (release_past_placed); without that, every attempt after the first is a planner failure.
+TEST(KittingTask, WhereNoHeightClearsThePlacedPartsThePartIsLoweredPastThem) {
+  Fixture f;
+  f.motion.placed_block_lines_below_y = -0.2;
+  const TaskReport r = f.Run("improved");
+  ASSERT_EQ(r.attempts.size(), 3u);
+  for (const AttemptReport& a : r.attempts) EXPECT_EQ(a.status, AttemptStatus::kPlaced) << a.stage;
+
+  Fixture off;
+  off.motion.placed_block_lines_below_y = -0.2;
+  ParamSet p;
+  p.Set("release_past_placed", "false");
+  const TaskReport r_off = off.Run("improved", 1, p);
+  ASSERT_EQ(r_off.attempts.size(), 3u);
+  EXPECT_EQ(r_off.attempts[0].status, AttemptStatus::kPlaced);
+  for (size_t k = 1; k < 3; ++k) {
+    EXPECT_EQ(r_off.attempts[k].status, AttemptStatus::kPlanner);
+    EXPECT_EQ(r_off.attempts[k].stage, "descend_hole");
+  }
+}
+
 // improved: the hand's status after the lift says the part fell out; the task looks for it where
 // it was and tries again (max_pick_retries); without retries the attempt is a lost grasp at the
 // lift, and paper (no check_hold) carries the empty hand on and "places" nothing.

@@ -375,8 +375,18 @@ class MockMotion : public Motion {
     return p;
   }
   std::vector<double> free_ends;
+  // Straight descents that end below this y (in the box area) collide with any placed part.
+  std::optional<double> placed_block_lines_below_y;
   MotionPlan PlanLine(const robot::JointVector& q, const Pose& X_WF) override {
     ++line_calls;
+    const size_t from = static_cast<size_t>(q[0]);
+    const bool down = from < reg_.X_WF.size() &&
+                      X_WF.translation().z() < reg_.X_WF[from].translation().z() - 1e-6;
+    if (placed_block_lines_below_y && down &&
+        X_WF.translation().y() < *placed_block_lines_below_y)
+      for (const std::string& n : current_obstacles)
+        if (n.rfind("placed_", 0) == 0)
+          return {PlanOutcome::kNoPath, {}, "collision [" + n + " x gripper]"};
     return Plan(q, X_WF);
   }
   bool Check(const robot::JointTrajectory& t) override {
@@ -388,8 +398,10 @@ class MockMotion : public Motion {
   }
   void SetObstacles(const std::vector<PerceivedObstacle>& o) override {
     obstacles = o.size();
-    for (const auto& x : o) obstacle_names.insert(x.name);
+    current_obstacles.clear();
+    for (const auto& x : o) obstacle_names.insert(x.name), current_obstacles.insert(x.name);
   }
+  std::set<std::string> current_obstacles;  // the names last set
   std::set<std::string> obstacle_names;  // every obstacle name ever set
   void SetHeld(const std::optional<PerceivedObstacle>& h, const Pose&) override {
     held = h.has_value();

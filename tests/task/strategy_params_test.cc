@@ -21,13 +21,15 @@ TEST(StrategyParams, PaperHasEveryImprovementOff) {
   EXPECT_FALSE(p.check_hold);
   EXPECT_EQ(p.max_pick_retries, 0);
   EXPECT_EQ(p.max_release_raise_m, 0.0);
+  EXPECT_FALSE(p.release_past_placed);
   EXPECT_EQ(p.box_release_margin, p.release_margin);
 }
 
 TEST(StrategyParams, ImprovedHasEveryImprovementOnAndEachSwitchesAlone) {
   StrategyParams p = StrategyParams::FromParamSet("improved", ParamSet("s"));
   EXPECT_TRUE(p.global_matching && p.robust_icp && p.regrasp_until_settled &&
-              p.check_trajectories && p.closed_loop_place && p.placed_as_obstacles && p.check_hold);
+              p.check_trajectories && p.closed_loop_place && p.placed_as_obstacles && p.check_hold &&
+              p.release_past_placed);
   EXPECT_GT(p.max_pick_retries, 0);
   EXPECT_LT(p.box_release_margin, p.release_margin);
   ParamSet only_icp("scene.yaml: strategy");

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/error.h"
+#include "common/pose.h"
 
 namespace kittwin::hw::sim {
 
@@ -102,9 +103,13 @@ MotionResult SimArm::DoExecute(const robot::JointTrajectory& trajectory) {
   clock_.Sleep(trajectory.duration_s() - trajectory.t_s.front());
   hold_ = trajectory.q.back();
   trajectory_ = nullptr;
+  const Pose X_BF_goal = kin_.Forward(hold_);
   const double deadline = clock_.Now() + options_.settle_timeout_s;
   while (clock_.Now() < deadline) {
-    if ((JointPositions() - hold_).cwiseAbs().maxCoeff() < options_.settle_tolerance_rad) break;
+    const Pose X_BF = kin_.Forward(JointPositions());
+    if ((X_BF.translation() - X_BF_goal.translation()).norm() < options_.settle_tolerance_m &&
+        AngleBetween(X_BF.linear(), X_BF_goal.linear()) < options_.settle_tolerance_rad)
+      break;
     clock_.Step();
   }
   return {MotionStatus::kDone, ""};

@@ -15,7 +15,13 @@ struct SimArmOptions {
   double kp = 0.5;                 // position error corrected per step (fraction)
   double kd = 1.0;                 // velocity error corrected per step (fraction)
   double settle_timeout_s = 2.0;   // after the last knot: wait at most this to settle
-  double settle_tolerance_rad = 2e-5;
+  /// Settled: the flange within this distance and angle of the last knot's pose (0.02 mm and
+  /// 1e-4 rad, i.e. 0.02 mm at a tool point 0.2 m beyond the flange). A joint-space 2e-5 rad
+  /// was never reached by the wrist while the fingers squeezed (its steady error is 2-7e-5 rad,
+  /// 0.01 mm at the tool), so 1 motion in 15 waited the whole timeout: 12 % of the benchmark's
+  /// simulated time. The real cell's control script ends at 0.005 rad per joint.
+  double settle_tolerance_m = 2e-5;
+  double settle_tolerance_rad = 1e-4;
   double start_tolerance_rad = 0.02;  // the trajectory must start where the arm is
 };
 
