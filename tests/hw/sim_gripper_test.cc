@@ -186,9 +186,9 @@ double FingerReach() {
 
 const double kCarryAccel = getenv("KITTWIN_CARRY_A") ? atof(getenv("KITTWIN_CARRY_A")) : 4.0;
 
-GraspResult GraspAndCarry(const scene::Scene& s, int i) {
+// The part lies at yaw (rad) on the table; the grasp is across its principal axis, from above.
+GraspResult GraspAndCarry(const scene::Scene& s, int i, double yaw = 0.4) {
   GraspResult r;
-  const double yaw = 0.4;
   const Eigen::Vector2d p_xy(0.65, -0.25);
   Rig rig(s, PartAt(s, i, p_xy.x(), p_xy.y(), yaw), {i});
   physics::World& w = rig.cell->world();
@@ -377,8 +377,7 @@ TEST(SimGripper, AMotionWithAPartInTheHandSettlesWithoutTheTimeout) {
 }
 
 // Every part stays in the hand (not dropped, still in contact) after the 20 cm lift and the
-// 50 cm carry at 1 m/s; the slip per part is printed. This is weaker than the bound,
-// which the next (disabled) test asserts.
+// 50 cm carry at 1 m/s; the slip per part is printed (the next test asserts the bound).
 TEST(SimGripper, EveryPartIsStillHeldAfterTheCarryAt1MetrePerSecond) {
   const scene::Scene& s = S();
   for (int i = 0; i < static_cast<int>(s.parts.size()); ++i) {
@@ -394,11 +393,9 @@ TEST(SimGripper, EveryPartIsStillHeldAfterTheCarryAt1MetrePerSecond) {
   }
 }
 
-// KNOWN FAILING (disabled so that ctest stays meaningful; run with
-// --gtest_also_run_disabled_tests): with the worm-gear fingers every part slips less than 2 mm,
-// but No.2, No.4 and No.5 still turn 2.4-3.8 degrees in the hand during the carry.
-// See docs/architecture.md, "Physics and simulated hardware".
-TEST(SimGripper, DISABLED_EveryPartHoldsByFrictionWhenCarriedAt1MetrePerSecond) {
+// The bound: after the 20 cm lift and the 50 cm carry at 1 m/s each part has moved in
+// the hand by less than 2 mm and 2 degrees (the slip at closure is measured apart).
+TEST(SimGripper, EveryPartHoldsByFrictionWhenCarriedAt1MetrePerSecond) {
   const scene::Scene& s = S();
   for (int i = 0; i < static_cast<int>(s.parts.size()); ++i) {
     const GraspResult r = GraspAndCarry(s, i);
@@ -414,6 +411,30 @@ TEST(SimGripper, DISABLED_EveryPartHoldsByFrictionWhenCarriedAt1MetrePerSecond) 
     EXPECT_LT(r.carry_mm, 2.0) << s.parts[i].name;
     EXPECT_LT(r.carry_deg, 2.0) << s.parts[i].name;
   }
+}
+
+// The same carry with every part lying at 7 yaws: the grasp meets each part's sides at other
+// angles. Every part stays in the hand at every yaw, and at least 42 of the 49 carries are within
+// the 2 mm / 2 degree bound. Measured (docs/architecture.md): 43 of 49; the small L (No.7) turns
+// 2.4-5.1 degrees at 5 of its 7 yaws, No.4 5.7 degrees at one. Before the fingers held (the
+// velocity squeeze all the way): 24 of 49, No.2 turning 8-12 degrees at every yaw.
+TEST(SimGripper, SlipOverSevenYawsIsMostlyWithinTheBound) {
+  const scene::Scene& s = S();
+  int within = 0, total = 0;
+  for (const double yaw : {0.4, 1.0, 3.0, -0.7, 2.0, -2.0, 0.0}) {
+    for (int i = 0; i < static_cast<int>(s.parts.size()); ++i) {
+      const GraspResult r = GraspAndCarry(s, i, yaw);
+      const bool ok = r.carry_mm < 2.0 && r.carry_deg < 2.0;
+      std::printf("yaw %+.1f %-6s carry slip %6.3f mm %6.3f deg%s\n", yaw,
+                  s.parts[i].name.c_str(), r.carry_mm, r.carry_deg, ok ? "" : "  (over)");
+      ASSERT_TRUE(r.ok) << s.parts[i].name << " at yaw " << yaw;
+      EXPECT_GT(r.drop_z, 0.15) << s.parts[i].name << " dropped at yaw " << yaw;
+      within += ok;
+      ++total;
+    }
+  }
+  std::printf("%d of %d carries within 2 mm and 2 degrees\n", within, total);
+  EXPECT_GE(within, 42);
 }
 
 }  // namespace

@@ -111,6 +111,10 @@ void SimGripper::Servo(double /*t*/) {
       }
     }
   }
+  const bool all_stopped = std::all_of(fingers_.begin(), fingers_.end(),
+                                       [](const Finger& F) { return F.dt == 2; });
+  all_stopped_s_ = all_stopped ? all_stopped_s_ + dt : 0.0;
+  const bool hold = options_.hold_after_s > 0 && all_stopped_s_ >= options_.hold_after_s;
   for (Finger& F : fingers_) {
     const double goal = active_ ? (go_ ? position_ : F.g) : 0.0;
     const bool closing = goal > F.g;
@@ -184,7 +188,18 @@ void SimGripper::Servo(double /*t*/) {
       }
     }
     for (int k = 0; k < 3; ++k) {
-      if ((F.locked[k] || squeeze_all) && F.dt != 3) {
+      const bool squeezing = (F.locked[k] || squeeze_all) && F.dt != 3;
+      if (squeezing && hold) {
+        if (!F.hold_on[k]) {
+          F.hold_on[k] = true;
+          F.hold_q[k] = world_.JointPosition(F.joint[k]) + options_.hold_preload_rad;
+        }
+        world_.SetJointMotor(F.joint[k], F.hold_q[k], 0.0, options_.kp, 1.0,
+                             force_n * options_.lever_m[k]);
+        continue;
+      }
+      F.hold_on[k] = false;
+      if (squeezing) {
         // Squeeze: a velocity servo toward closing, saturated at the grip torque.
         world_.SetJointMotor(F.joint[k], 0.0, 0.5, 0.0, 1.0, force_n * options_.lever_m[k]);
       } else {

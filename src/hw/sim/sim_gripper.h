@@ -43,6 +43,16 @@ struct SimGripperOptions {
   /// lost their object: they close on to the commanded position (gDT 3 when there), as the real
   /// gripper's fingers do when a part slips out (0: never).
   double lost_contact_s = 0.1;
+  /// Once all three fingers have been stopped by contact for this long (0: never), each
+  /// squeezing phalanx holds: its drive becomes a position servo, with the same grip torque,
+  /// aimed hold_preload_rad beyond where the phalanx is then (the worm gear holds the actuator;
+  /// the preload is the squeeze it left). A velocity squeeze kept on turns the pads inward for as
+  /// long as they touch: they roll on their edges, push the part against finger A, whose limits
+  /// the solver holds only softly, and the part turned 2.4-16 degrees in the hand during a carry
+  /// (sim_gripper_test's yaw sweep: 24 of 49 carries within 2 mm / 2 degrees, now 42). Holding
+  /// from the first stop (0.05 s) dropped light parts, the fingers having stopped one by one.
+  double hold_after_s = 0.2;
+  double hold_preload_rad = 0.03;
 };
 
 class SimGripper : public Gripper {
@@ -73,6 +83,8 @@ class SimGripper : public Gripper {
     std::array<double, 3> lock_g{};  // actuator position at which each phalanx stopped
     std::array<double, 3> ratchet{};
     std::array<bool, 3> ratchet_on{};
+    std::array<bool, 3> hold_on{};   // holding (hold_after_s): a position servo at hold_q
+    std::array<double, 3> hold_q{};
     // Opening from where contact left the phalanges: their offsets from the no-contact table at
     // the start of the opening, faded out as the actuator returns (no joint snaps to the table).
     bool opening = false;
@@ -87,6 +99,7 @@ class SimGripper : public Gripper {
   SimGripperOptions options_;
   std::array<Finger, 3> fingers_;
   double untouched_s_ = 0.0;  // how long the stopped fingers have touched nothing
+  double all_stopped_s_ = 0.0;  // how long all three fingers have been stopped by contact
   std::array<int, 2> scissor_{-1, -1};
   GripperMode mode_ = GripperMode::kBasic;
   bool active_ = false;
