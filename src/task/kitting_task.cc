@@ -556,35 +556,38 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
     // (max_release_raise_m 0: the descent itself does not count the placed parts; the closed
     // fingers wrap the held part, and the release's narrow opening keeps clear of them.)
     const robot::JointVector q = hw_.arm->GetState().q;
+    auto plan_down = [&](double raise) {
+      ++a.plans;
+      return motion_.PlanLine(q, FlangeForTool({xy.x(), xy.y(), z + raise}, yaw, cell_.X_FT));
+    };
+    // The descent with the placed parts left out of the planner's scene.
+    auto plan_past_placed = [&] {
+      hide_in_box_ = true;
+      SetObstacles(obstacle_skip_, obstacle_extra_);
+      MotionPlan m = plan_down(0.0);
+      hide_in_box_ = false;
+      SetObstacles(obstacle_skip_, obstacle_extra_);
+      return m;
+    };
     MotionPlan down;
-    const bool past_placed = p_.max_release_raise_m <= 0 && !in_box_.empty();
-    if (past_placed) {
-      hide_in_box_ = true;
-      SetObstacles(obstacle_skip_, obstacle_extra_);
-    }
-    for (double raise = 0.0;; raise += kReleaseRaiseStep) {
-      down = motion_.PlanLine(q, FlangeForTool({xy.x(), xy.y(), z + raise}, yaw, cell_.X_FT));
-      ++a.plans;
-      if (down.ok() || in_box_.empty() || raise + kReleaseRaiseStep > p_.max_release_raise_m + 1e-9)
-        break;
-      KITTWIN_LOG(kDebug,
-                  "descend to " << (z + raise) << " m: " << down.message << "; letting go higher");
-    }
-    if (past_placed) {
-      hide_in_box_ = false;
-      SetObstacles(obstacle_skip_, obstacle_extra_);
-    }
-    // No height clears the placed parts (they are perceived with the planner's margin, and the
-    // closed fingers wrap the held part): descend past them rather than give up on the part.
-    if (!down.ok() && !past_placed && !in_box_.empty() && p_.release_past_placed) {
-      KITTWIN_LOG(kDebug, "descend to " << z << " m: no height up to " << p_.max_release_raise_m
-                                        << " m clears the placed parts; past them");
-      hide_in_box_ = true;
-      SetObstacles(obstacle_skip_, obstacle_extra_);
-      down = motion_.PlanLine(q, FlangeForTool({xy.x(), xy.y(), z}, yaw, cell_.X_FT));
-      ++a.plans;
-      hide_in_box_ = false;
-      SetObstacles(obstacle_skip_, obstacle_extra_);
+    if (p_.max_release_raise_m <= 0 && !in_box_.empty()) {
+      down = plan_past_placed();
+    } else {
+      for (double raise = 0.0;; raise += kReleaseRaiseStep) {
+        down = plan_down(raise);
+        if (down.ok() || in_box_.empty() ||
+            raise + kReleaseRaiseStep > p_.max_release_raise_m + 1e-9)
+          break;
+        KITTWIN_LOG(kDebug, "descend to " << (z + raise) << " m: " << down.message
+                                          << "; letting go higher");
+      }
+      // No height clears the placed parts (they are perceived with the planner's margin, and
+      // the closed fingers wrap the held part): descend past them rather than give up.
+      if (!down.ok() && !in_box_.empty() && p_.release_past_placed) {
+        KITTWIN_LOG(kDebug, "descend to " << z << " m: no height up to " << p_.max_release_raise_m
+                                          << " m clears the placed parts; past them");
+        down = plan_past_placed();
+      }
     }
     if (!down.ok()) {
       a.status = AttemptStatus::kPlanner;

@@ -186,6 +186,31 @@ double FingerReach() {
 
 const double kCarryAccel = getenv("KITTWIN_CARRY_A") ? atof(getenv("KITTWIN_CARRY_A")) : 4.0;
 
+// A joint-space move from q0 to q1 on one synchronised trapezoid (vmax rad/s, amax rad/s^2 on
+// the joint that moves most), sampled at 125 Hz as the planner's trajectories are.
+robot::JointTrajectory JointMove(const robot::JointVector& q0, const robot::JointVector& q1,
+                                 double vmax, double amax) {
+  const double d = (q1 - q0).cwiseAbs().maxCoeff();
+  const double ta = std::min(vmax / amax, std::sqrt(d / amax));
+  const double v = amax * ta, T = 2 * ta + (d - amax * ta * ta) / v;
+  robot::JointTrajectory tr;
+  for (int n = 0;; ++n) {
+    const double t = std::min(n * 0.008, T);
+    double sd, vd;
+    if (t < ta)
+      sd = 0.5 * amax * t * t, vd = amax * t;
+    else if (t > T - ta)
+      sd = d - 0.5 * amax * (T - t) * (T - t), vd = amax * (T - t);
+    else
+      sd = 0.5 * amax * ta * ta + v * (t - ta), vd = v;
+    tr.t_s.push_back(t);
+    tr.q.push_back(q0 + (q1 - q0) * (sd / d));
+    tr.qd.push_back((q1 - q0) * (vd / d));
+    if (t >= T) break;
+  }
+  return tr;
+}
+
 // The part lies at yaw (rad) on the table; the grasp is across its principal axis, from above.
 GraspResult GraspAndCarry(const scene::Scene& s, int i, double yaw = 0.4) {
   GraspResult r;
@@ -254,11 +279,8 @@ GraspResult GraspAndCarry(const scene::Scene& s, int i, double yaw = 0.4) {
     // KITTWIN_WRIST_TURN_DEG (diagnostic): after the carry, turn the wrist (joint 6) in place as
     // the task does before a place, with a trapezoidal profile (KITTWIN_WRIST_V rad/s,
     // KITTWIN_WRIST_A rad/s^2; URScript movej's 1.05 and 1.4 by default), and print the slip.
-    const double d = atof(turn) * M_PI / 180;
     const double vmax = getenv("KITTWIN_WRIST_V") ? atof(getenv("KITTWIN_WRIST_V")) : 1.05;
     const double amax = getenv("KITTWIN_WRIST_A") ? atof(getenv("KITTWIN_WRIST_A")) : 1.4;
-    const double ta = std::min(vmax / amax, std::sqrt(std::abs(d) / amax));
-    const double v = amax * ta, T = 2 * ta + (std::abs(d) - amax * ta * ta) / v;
     const robot::JointVector q0 = rig.cell->arm().JointPositions();
     auto fingers = [&] {
       std::string o;
@@ -266,22 +288,9 @@ GraspResult GraspAndCarry(const scene::Scene& s, int i, double yaw = 0.4) {
       return o;
     };
     std::printf("  fingers before the turn: %s\n", fingers().c_str());
-    robot::JointTrajectory tr;
-    for (double t = 0; t <= T + 1e-9; t += 0.008) {
-      double sd, vd;
-      if (t < ta)
-        sd = 0.5 * amax * t * t, vd = amax * t;
-      else if (t > T - ta)
-        sd = std::abs(d) - 0.5 * amax * (T - t) * (T - t), vd = amax * (T - t);
-      else
-        sd = 0.5 * amax * ta * ta + v * (t - ta), vd = v;
-      robot::JointVector q = q0, qd = robot::JointVector::Zero();
-      q[5] += std::copysign(sd, d);
-      qd[5] = std::copysign(vd, d);
-      tr.t_s.push_back(t);
-      tr.q.push_back(q);
-      tr.qd.push_back(qd);
-    }
+    robot::JointVector q1 = q0;
+    q1[5] += atof(turn) * M_PI / 180;
+    const robot::JointTrajectory tr = JointMove(q0, q1, vmax, amax);
     if (!rig.cell->arm().Execute(tr).ok()) return r;
     std::printf("  fingers after the turn:  %s\n", fingers().c_str());
     rig.cell->clock().Sleep(0.5);
@@ -310,31 +319,6 @@ TEST(SimGripper, ReportsContactWhenClosingOnAPart) {
   std::printf("closure slip of %s: %.3f mm %.3f deg (measurable, the double grasp's reason)\n",
               s.parts[0].name.c_str(), r.closure_mm, r.closure_deg);
   EXPECT_GT(r.closure_mm + r.closure_deg, 0.0);
-}
-
-// A joint-space move from q0 to q1 on one synchronised trapezoid (vmax rad/s, amax rad/s^2 on
-// the joint that moves most), sampled at 125 Hz as the planner's trajectories are.
-robot::JointTrajectory JointMove(const robot::JointVector& q0, const robot::JointVector& q1,
-                                 double vmax, double amax) {
-  const double d = (q1 - q0).cwiseAbs().maxCoeff();
-  const double ta = std::min(vmax / amax, std::sqrt(d / amax));
-  const double v = amax * ta, T = 2 * ta + (d - amax * ta * ta) / v;
-  robot::JointTrajectory tr;
-  for (int n = 0;; ++n) {
-    const double t = std::min(n * 0.008, T);
-    double sd, vd;
-    if (t < ta)
-      sd = 0.5 * amax * t * t, vd = amax * t;
-    else if (t > T - ta)
-      sd = d - 0.5 * amax * (T - t) * (T - t), vd = amax * (T - t);
-    else
-      sd = 0.5 * amax * ta * ta + v * (t - ta), vd = v;
-    tr.t_s.push_back(t);
-    tr.q.push_back(q0 + (q1 - q0) * (sd / d));
-    tr.qd.push_back((q1 - q0) * (vd / d));
-    if (t >= T) break;
-  }
-  return tr;
 }
 
 // A motion that ends while the fingers squeeze a part settles (the flange within 0.02 mm and

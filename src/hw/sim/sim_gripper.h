@@ -49,7 +49,7 @@ struct SimGripperOptions {
   /// the preload is the squeeze it left). A velocity squeeze kept on turns the pads inward for as
   /// long as they touch: they roll on their edges, push the part against finger A, whose limits
   /// the solver holds only softly, and the part turned 2.4-16 degrees in the hand during a carry
-  /// (sim_gripper_test's yaw sweep: 24 of 49 carries within 2 mm / 2 degrees, now 42). Holding
+  /// (sim_gripper_test's yaw sweep: 24 of 49 carries within 2 mm / 2 degrees, now 43). Holding
   /// from the first stop (0.05 s) dropped light parts, the fingers having stopped one by one.
   double hold_after_s = 0.2;
   double hold_preload_rad = 0.03;
