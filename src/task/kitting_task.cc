@@ -198,6 +198,36 @@ bool KittingTask::Close() {
   return st.FingersInContact() >= 2;
 }
 
+KittingTask::Move KittingTask::Insert(const Eigen::Vector2d& xy, double yaw, double plate_z,
+                                      AttemptReport* a) {
+  // Into the pocket before letting go: its walls then hold the part while the fingers open
+  // (they open one after another and push it across by millimetres, onto the rim when it is let
+  // go over the plate). The part and the plate are by design where it goes, so the box and the
+  // held part are left out; the fingers, still closed on the part, are checked against the
+  // parts placed around it as they are (no margin), and go less deep where they would meet one.
+  hide_box_ = true;
+  const std::vector<PerceivedObstacle> placed = in_box_;
+  for (PerceivedObstacle& o : in_box_) o.margin_m = 0.0;
+  SetObstacles(obstacle_skip_, obstacle_extra_);
+  if (contact_position_ >= 0) motion_.SetFingerPosition(contact_position_);
+  const robot::JointVector q = hw_.arm->GetState().q;
+  const double now_z = (cell_.X_WR * hw_.arm->GetState().X_BF * cell_.X_FT).translation().z();
+  MotionPlan in;
+  double in_z = plate_z - p_.insert_depth_m;
+  for (; in_z < now_z - 1e-3; in_z += 0.002) {
+    ++a->plans;
+    in = motion_.PlanLine(q, FlangeForTool({xy.x(), xy.y(), in_z}, yaw, cell_.X_FT));
+    if (in.ok()) break;
+  }
+  hide_box_ = false;
+  in_box_ = placed;
+  SetObstacles(obstacle_skip_, obstacle_extra_);
+  if (!in.ok()) return Move::kOk;  // let go where it is
+  KITTWIN_LOG(kDebug, "insert: " << (now_z - in_z) * 1000 << " mm down, the part "
+                                 << (plate_z - in_z) * 1000 << " mm into its pocket");
+  return Execute(in, a, "insert");
+}
+
 bool KittingTask::StillHolding(AttemptReport& a, const std::string& stage) {
   if (!p_.check_hold) return true;
   const hw::GripperStatus st = hw_.gripper->GetStatus();
@@ -321,7 +351,7 @@ void KittingTask::SetObstacles(int skip_object, std::optional<PerceivedObstacle>
     const Blob& b = report_.objects[i];
     obs.push_back({"object_" + std::to_string(i), b.outline_W, table_z, b.top_z_W});
   }
-  if (!report_.holes.empty()) {
+  if (!report_.holes.empty() && !hide_box_) {
     std::vector<Eigen::Vector2d> pts;
     double top = table_z;
     for (const Blob& h : report_.holes) {
@@ -597,10 +627,13 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
       return Move::kPlanner;
     }
     if (Move m = Execute(down, &a, "descend_hole"); m != Move::kOk) return m;
-    if (observer_) observer_->OnEvent(TaskEvent::kBeforeRelease, a);
     // Let go of it in the planner's scene first: Open() looks for the widest opening whose
     // fingers clear the neighbours, and the part (by design touching the box) is not a finger.
     motion_.SetHeld(std::nullopt, Pose::Identity());
+    if (p_.insert_depth_m > 0) {
+      if (Move m = Insert(xy, yaw, z - p_.release_gap_m, &a); m != Move::kOk) return m;
+    }
+    if (observer_) observer_->OnEvent(TaskEvent::kBeforeRelease, a);
     Open(/*in_box=*/true);
     if (observer_) observer_->OnEvent(TaskEvent::kReleased, a);
     return MoveLine(FlangeForTool({xy.x(), xy.y(), z + p_.approach_height_m}, yaw, cell_.X_FT), &a,

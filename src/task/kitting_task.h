@@ -110,6 +110,9 @@ class KittingTask {
   // stand close around and the fingers' sweep (not only where they end) may reach them: only
   // box_release_margin counts beyond the contact, when placed_as_obstacles is on.
   void Open(bool in_box = false);
+  // insert_depth_m: the held part, over its pocket with its bottom at plate_z (the plate top),
+  // lowered into it by up to that depth, less where the fingers would meet a placed part.
+  Move Insert(const Eigen::Vector2d& xy, double yaw, double plate_z, AttemptReport* a);
   // With check_hold: true if at least two fingers report contact (gDT 2); else the attempt is
   // marked grasp lost at `stage` and false returned.
   bool StillHolding(AttemptReport& a, const std::string& stage);
@@ -153,6 +156,7 @@ class KittingTask {
   // whose open fingers would otherwise knock it out of its pocket.
   std::vector<PerceivedObstacle> in_box_;
   bool hide_in_box_ = false;  // SetObstacles leaves in_box_ out (a descent past them)
+  bool hide_box_ = false;     // SetObstacles leaves the box out (the insertion into a pocket)
   double reach_open_ = 0.0, reach_close_ = 0.0;  // fingers beyond the tool point (Motion)
   int opening_ = 0;                              // finger position the hand opens to
   std::optional<hw::GripperMode> mode_;          // the gripper's mode, once set

@@ -60,6 +60,7 @@ StrategyParams StrategyParams::Build(const std::string& strategy, const ParamSet
     s.box_release_margin = 25;
     s.max_regrasp_raise_m = 0.012;
     s.release_past_placed = true;
+    s.insert_depth_m = 0.005;
     s.check_hold = true;
     s.max_relooks = 2;
     s.max_pick_retries = 2;
@@ -95,6 +96,7 @@ StrategyParams StrategyParams::Build(const std::string& strategy, const ParamSet
   s.box_release_margin = p.Int("box_release_margin", s.box_release_margin, 0, 255);
   s.max_regrasp_raise_m = p.Double("max_regrasp_raise_m", s.max_regrasp_raise_m, 0.0, 0.05);
   s.release_past_placed = p.Bool("release_past_placed", s.release_past_placed);
+  s.insert_depth_m = p.Double("insert_depth_m", s.insert_depth_m, 0.0, 0.05);
   s.check_hold = p.Bool("check_hold", s.check_hold);
   s.max_relooks = p.Int("max_relooks", s.max_relooks, 0, 2);
   s.max_pick_retries = p.Int("max_pick_retries", s.max_pick_retries, 0, 10);
@@ -125,6 +127,12 @@ StrategyParams StrategyParams::Build(const std::string& strategy, const ParamSet
   if (!s.regrasp_until_settled && p.Has("max_grasps") && s.max_grasps != 2) {
     // Without the improvement the paper's two grasps are the rule: max_grasps only bounds the loop.
     throw InputError(p.context() + ": key 'max_grasps' needs regrasp_until_settled: true");
+  }
+  if (s.insert_depth_m > 0 && s.insert_depth_m > s.fingertip_clearance_m - 0.002 + 1e-12) {
+    throw InputError(p.context() + ": key 'insert_depth_m' (" +
+                     std::to_string(s.insert_depth_m * 1000) +
+                     " mm) must leave the fingertips 2 mm over the plate: at most "
+                     "fingertip_clearance_m - 2 mm");
   }
   p.RejectUnknown();
   return s;

@@ -28,6 +28,11 @@ struct StrategyParams {
   double max_release_raise_m = 0.0;  // when the fingers would meet one: release higher, up to this
   double max_regrasp_raise_m = 0.0;  //   and a correction's grasp higher over the plate, up to this
   bool release_past_placed = false;  //   no height clears them: descend past them all the same
+  // After the descent over the pocket, lower the part this far below the plate top before
+  // letting go (the fingers checked against the placed parts only; less where they would meet
+  // one): the pocket's walls then hold it while the fingers open. At most
+  // fingertip_clearance_m - 2 mm, so that the fingertips stay over the plate.
+  double insert_depth_m = 0.0;
   int max_relooks = 0;       // close look found nothing: look again with the hand turned 90 degrees
   bool check_hold = false;   // after the lift and the hole's look: do the fingers still hold it?
   int max_pick_retries = 0;  // a part lost on the way: look where it was and try it again

@@ -190,6 +190,33 @@ TEST(KittingTask, WhereNoHeightClearsThePlacedPartsThePartIsLoweredPastThem) {
   }
 }
 
+// improved: the part is lowered 5 mm into its pocket before the fingers open (insert_depth_m),
+// so that the pocket's walls hold it while they do; where the fingers would meet the parts
+// placed around it on the way in, it is let go where the descent ended (3 mm over the plate).
+TEST(KittingTask, ThePartIsLoweredIntoItsPocketBeforeTheFingersOpen) {
+  Fixture f;
+  for (const AttemptReport& a : f.Run("improved").attempts)
+    EXPECT_EQ(a.status, AttemptStatus::kPlaced) << a.object << " " << a.stage;
+  ASSERT_EQ(f.world.box_release_bottoms.size(), 3u);
+  for (double z : f.world.box_release_bottoms) EXPECT_NEAR(z, f.world.box_top_z - 0.005, 1e-9);
+
+  Fixture off;
+  ParamSet p;
+  p.Set("insert_depth_m", "0");
+  off.Run("improved", 1, p);
+  ASSERT_EQ(off.world.box_release_bottoms.size(), 3u);
+  for (double z : off.world.box_release_bottoms) EXPECT_NEAR(z, off.world.box_top_z + 0.003, 1e-9);
+
+  Fixture blocked;  // every line into the box meets the placed parts
+  blocked.motion.placed_block_lines_below_y = -0.2;
+  for (const AttemptReport& a : blocked.Run("improved").attempts)
+    EXPECT_EQ(a.status, AttemptStatus::kPlaced) << a.object << " " << a.stage;
+  ASSERT_EQ(blocked.world.box_release_bottoms.size(), 3u);
+  EXPECT_NEAR(blocked.world.box_release_bottoms[0], blocked.world.box_top_z - 0.005, 1e-9);
+  for (size_t k = 1; k < 3; ++k)
+    EXPECT_NEAR(blocked.world.box_release_bottoms[k], blocked.world.box_top_z + 0.003, 1e-9) << k;
+}
+
 // improved: the hand's status after the lift says the part fell out; the task looks for it where
 // it was and tries again (max_pick_retries); without retries the attempt is a lost grasp at the
 // lift, and paper (no check_hold) carries the empty hand on and "places" nothing.

@@ -36,6 +36,7 @@ struct FakeWorld {
     Eigen::Vector2d offset_T = Eigen::Vector2d::Zero();  // centroid in the tool frame (xy)
     double yaw_T = 0;                                    // yaw relative to the tool
     int closings = 0;
+    double below_tool = 0;  // its bottom below the tool point while held
   };
   struct Pocket {
     Eigen::Vector2d xy = Eigen::Vector2d::Zero();
@@ -53,6 +54,7 @@ struct FakeWorld {
   // World-frame error added to object i at its n-th release over a pocket.
   std::map<std::pair<int, int>, Eigen::Vector2d> release_error;
   std::map<int, int> releases;
+  std::vector<double> box_release_bottoms;  // the held part's bottom at each release over the box
   std::vector<int> never_grasp;  // objects the fingers slide off
   // Object i falls out of the hand where it was grasped at the first motion after its n-th
   // closing (the fingers then close on past it).
@@ -109,6 +111,7 @@ struct FakeWorld {
         return false;
       }
       o.held = true;
+      o.below_tool = tool_z - o.z;
       o.offset_T = Eigen::Rotation2Dd(-ToolYaw()) * (o.xy - ToolXy());
       o.yaw_T = o.yaw - ToolYaw();
       return true;
@@ -126,6 +129,7 @@ struct FakeWorld {
         if ((p.xy - o.xy).norm() < 0.03) over_box = true;
       }
       if (over_box) {
+        box_release_bottoms.push_back(X_WT.translation().z() - o.below_tool);
         const int n = ++releases[static_cast<int>(i)];
         if (auto it = release_error.find({static_cast<int>(i), n}); it != release_error.end()) {
           o.xy += it->second;

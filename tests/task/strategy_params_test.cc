@@ -22,6 +22,7 @@ TEST(StrategyParams, PaperHasEveryImprovementOff) {
   EXPECT_EQ(p.max_pick_retries, 0);
   EXPECT_EQ(p.max_release_raise_m, 0.0);
   EXPECT_FALSE(p.release_past_placed);
+  EXPECT_EQ(p.insert_depth_m, 0.0);
   EXPECT_EQ(p.box_release_margin, p.release_margin);
 }
 
@@ -31,6 +32,7 @@ TEST(StrategyParams, ImprovedHasEveryImprovementOnAndEachSwitchesAlone) {
               p.check_trajectories && p.closed_loop_place && p.placed_as_obstacles && p.check_hold &&
               p.release_past_placed);
   EXPECT_GT(p.max_pick_retries, 0);
+  EXPECT_GT(p.insert_depth_m, 0.0);
   EXPECT_LT(p.box_release_margin, p.release_margin);
   ParamSet only_icp("scene.yaml: strategy");
   only_icp.Set("robust_icp", "true");
@@ -67,6 +69,16 @@ TEST(StrategyParams, BadInputNamesTheKey) {
   ParamSet grasps("s");
   grasps.Set("max_grasps", "3");
   EXPECT_THROW(StrategyParams::FromParamSet("paper", grasps), InputError);
+  ParamSet deep("scene.yaml: strategy");  // the fingertips would reach the plate
+  deep.Set("insert_depth_m", "0.007");
+  try {
+    StrategyParams::FromParamSet("improved", deep);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("insert_depth_m"), std::string::npos);
+  }
+  deep.Set("fingertip_clearance_m", "0.01");
+  EXPECT_DOUBLE_EQ(StrategyParams::FromParamSet("improved", deep).insert_depth_m, 0.007);
 }
 
 }  // namespace
