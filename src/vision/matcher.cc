@@ -87,6 +87,7 @@ Matcher::Params Matcher::Params::Read(const ParamSet& s) {
   p.area_weight = s.Double("area_weight", p.area_weight, 0.0, 1000.0);
   p.expected_gap_m = s.Double("expected_gap_m", p.expected_gap_m, 0.0, 0.1);
   p.grow_objects = s.Bool("grow_objects", p.grow_objects);
+  p.fit_weight = s.Double("fit_weight", p.fit_weight, 0.0, 1000.0);
   return p;
 }
 
@@ -104,6 +105,9 @@ MatchResult Matcher::Match(const std::vector<Detection>& objects,
     if (om[i].size() >= 3) ohu[i] = ContourHu(om[i]);
   for (int j = 0; j < m; ++j)
     if (hm[j].size() >= 3) hhu[j] = ContourHu(hm[j]);
+  Icp::Params ip;
+  ip.grow_m = p_.expected_gap_m;
+  const Icp icp(ip);
   Eigen::MatrixXd hu(n, m), cost(n, m);
   std::vector<std::vector<bool>> ok(n, std::vector<bool>(m, false));
   for (int i = 0; i < n; ++i) {
@@ -124,6 +128,14 @@ MatchResult Matcher::Match(const std::vector<Detection>& objects,
       pc.area_ok = pc.area_ratio >= p_.area_ratio_min && pc.area_ratio <= p_.area_ratio_max;
       pc.cost = pc.hu_distance +
                 p_.area_weight * std::abs(std::log(std::max(pc.area_ratio, 1e-9) / expected));
+      if (mode == MatchMode::kGlobal && p_.fit_weight > 0 && pc.area_ok &&
+          pc.hu_distance < kForbidden) {
+        std::vector<Eigen::Vector2d> ow, hw;
+        for (const auto& q : o.contour_W) ow.push_back(q.head<2>());
+        for (const auto& q : holes[j].contour_W) hw.push_back(q.head<2>());
+        pc.fit_rms_m = icp.Align(ow, hw, IcpMode::kRobust).rms_m;
+        if (std::isfinite(pc.fit_rms_m)) pc.cost += p_.fit_weight * pc.fit_rms_m * 1000;
+      }
       hu(i, j) = pc.hu_distance;
       cost(i, j) = pc.area_ok ? pc.cost : kForbidden;
       ok[i][j] = pc.area_ok;

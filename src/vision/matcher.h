@@ -6,8 +6,15 @@
 // fills a gear's gaps, which moved the raw Hu distance of a part to its own pocket to 0.25).
 //   paper:  objects in order, each takes the free feasible hole of least Hu distance (greedy).
 //   global: the one-to-one assignment minimising the total cost (Hungarian), with
-//           cost = hu_distance + area_weight * |ln(area_ratio / expected_ratio)|, where the
-//           expected ratio is that of the object's outline grown by expected_gap_m.
+//           cost = hu_distance + area_weight * |ln(area_ratio / expected_ratio)|
+//                  + fit_weight * fit_rms_mm,
+//           where the expected ratio is that of the object's outline grown by expected_gap_m and
+//           fit_rms_mm the error of the best fit of the two outlines (robust ICP, the object's
+//           grown by expected_gap_m), computed for the pairs the area filter keeps. Hu moments
+//           of two small detailed outlines of the same area (the paper's No.2 and No.5, whose
+//           mismatches were most of Table 1's) nearly tie when the contours are not sharp; the
+//           fit does not (on the rendered cell: 0.7 mm for a part and its pocket, 1.8 for the
+//           other's).
 #pragma once
 
 #include <array>
@@ -34,8 +41,9 @@ class Matcher {
                                       // cost more matches than it saved)
     double expected_gap_m = 0.00225;  // clearance per side the box gives (cell description)
     bool grow_objects = true;         // compare the hole with the object's outline grown by the gap
+    double fit_weight = 0.02;         // global: weight of the fit term, per mm of ICP error
     /// Declared keys: hu_method, area_ratio_min, area_ratio_max, area_weight, expected_gap_m,
-    /// grow_objects.
+    /// grow_objects, fit_weight.
     static Params Read(const ParamSet& p);
   };
 

@@ -86,9 +86,13 @@ TEST(MatcherTest, GlobalBeatsGreedy) {
   ASSERT_EQ(g.matches.size(), 2u);
   EXPECT_EQ(g.matches[0].hole, 3);
   EXPECT_EQ(g.matches[1].hole, 2);
+  // The same cost for both (the paper's greedy choice computes no fit term).
+  Matcher::Params hu_only;
+  hu_only.fit_weight = 0;
   double total_g = 0;
-  for (const auto& m : g.matches) total_g += m.cost;
-  const auto p = Matcher().Match(objects, holes, MatchMode::kPaper);
+  for (const auto& m : Matcher(hu_only).Match(objects, holes, MatchMode::kGlobal).matches)
+    total_g += m.cost;
+  const auto p = Matcher(hu_only).Match(objects, holes, MatchMode::kPaper);
   double total_p = 0;
   for (const auto& m : p.matches) total_p += m.cost;
   EXPECT_LE(total_g, total_p + 1e-12);
@@ -139,6 +143,80 @@ TEST(MatcherTest, HuDistanceEqualsMatchShapes) {
       }
     }
   }
+}
+
+}  // namespace
+}  // namespace kittwin::vision
+
+namespace kittwin::vision {
+namespace {
+
+// The paper cell's two small detailed parts: a 10-tooth gear (tips at 23 mm, roots at 18 mm)
+// and a hexagon 48 mm across corners with a 5 mm notch in every side, of about the same area.
+testing::Ring SmallGear() {
+  testing::Ring r;
+  for (int k = 0; k < 10; ++k) {
+    const double a = 2 * M_PI * k / 10, d = M_PI / 180;
+    for (auto [da, rad] : {std::pair{-10 * d, 0.018}, {-5 * d, 0.023}, {5 * d, 0.023},
+                           {10 * d, 0.018}})
+      r.emplace_back(rad * std::cos(a + da), rad * std::sin(a + da));
+  }
+  return r;
+}
+testing::Ring NotchedHexagon() {
+  testing::Ring r;
+  for (int k = 0; k < 6; ++k) {
+    const Eigen::Vector2d c0(0.024 * std::cos(M_PI / 3 * k), 0.024 * std::sin(M_PI / 3 * k));
+    const Eigen::Vector2d c1(0.024 * std::cos(M_PI / 3 * (k + 1)),
+                             0.024 * std::sin(M_PI / 3 * (k + 1)));
+    r.push_back(c0);
+    const Eigen::Vector2d mid = (c0 + c1) / 2, along = (c1 - c0).normalized();
+    for (int j = 0; j <= 8; ++j) {  // a half circle of 5 mm into the part
+      const double t = M_PI * j / 8;
+      r.push_back(mid - along * 0.005 * std::cos(t) - mid.normalized() * 0.005 * std::sin(t));
+    }
+  }
+  return r;
+}
+
+// The two small detailed parts (a 10-tooth gear and a notched hexagon of about the same area)
+// seen as the overview camera sees them: every outline vertex off by up to 1.5 mm. Their Hu distances to
+// the two pockets then nearly tie; the fit term (the outlines' ICP error, correct pairs ~0.7 mm,
+// swapped ~1.8 mm on the rendered cell) separates them.
+TEST(MatcherTest, TheFitTermSeparatesSmallDetailedPartsOfTheSameArea) {
+  const testing::Ring shapes[2] = {SmallGear(), NotchedHexagon()};
+  Rng rng(7);
+  auto jitter = [&](testing::Ring r) {
+    for (auto& p : r) p += Eigen::Vector2d(rng.Uniform(-0.0015, 0.0015), rng.Uniform(-0.0015, 0.0015));
+    return r;
+  };
+  int right_fit = 0, right_hu = 0, trials = 0;
+  Matcher::Params no_fit;
+  no_fit.fit_weight = 0;
+  for (int t = 0; t < 20; ++t) {
+    std::vector<Detection> objects, holes;
+    for (int i : {0, 1}) {
+      objects.push_back(FromRing(i, ViewKind::kObjects,
+                                 jitter(testing::Transform(shapes[i], 0.1 * i, 0, t))));
+      holes.push_back(FromRing(
+          10 + i, ViewKind::kHoles,
+          jitter(testing::Transform(testing::Offset(shapes[i], 0.00225), 0.1 * i, 0.5, -t))));
+    }
+    const auto with = Matcher().Match(objects, holes, MatchMode::kGlobal);
+    const auto without = Matcher(no_fit).Match(objects, holes, MatchMode::kGlobal);
+    ++trials;
+    bool ok = with.matches.size() == 2, ok_hu = without.matches.size() == 2;
+    for (const auto& m : with.matches) ok = ok && m.hole == m.object + 10;
+    for (const auto& m : without.matches) ok_hu = ok_hu && m.hole == m.object + 10;
+    right_fit += ok;
+    right_hu += ok_hu;
+    for (const auto& pc : with.pairs) {
+      EXPECT_GE(pc.fit_rms_m, 0.0);  // computed for every feasible pair in global mode
+      if (pc.hole == pc.object + 10) EXPECT_LT(pc.fit_rms_m, 0.0012);
+    }
+  }
+  EXPECT_EQ(right_fit, trials);
+  EXPECT_LT(right_hu, trials) << "the case no longer needs the fit term";
 }
 
 }  // namespace
