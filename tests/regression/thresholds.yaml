@@ -6,7 +6,8 @@
 # re-grasp, 4 corrections, pinch mode for narrow parts, joints at 2 rad/s and 3 rad/s^2; session
 # 5: placed parts as obstacles, the hold check, the turned re-look; session 6: the arm's settle in
 # tool space, the descent past placed parts where no height clears them, the fingers holding
-# once all three stopped) are in the comments.
+# once all three stopped; session 7: the part lowered into its pocket before the release, the
+# outlines' fit in the global matching) are in the comments.
 # min_overall_at_end (optional) is the floor of summary.json's overall_at_end: the parts still in
 # their pockets at the end of each iteration (a part a later attempt knocked out counts in
 # overall, not here); see
@@ -27,15 +28,15 @@ cases:
     iterations: 6               # 3 were too few: the same seed gave 14/20 to 19/21 with changes
     seed: 2016                  #   that the 50-iteration run rates alike (78.1 % and 78.6 %)
     min_matching: 0.95          # measured 42/42 = 1.00
-    min_overall: 0.70           # measured 34/41 = 0.83 (50 iterations: 284/347 = 0.82)
-    min_overall_at_end: 0.70    # measured 34/41 = 0.83 (50 iterations: 283/347 = 0.82, 1 knocked out)
-    max_planner_failures: 3     # measured 1 of 42
+    min_overall: 0.75           # measured 38/42 = 0.90 (34/41 before the insertion; 50 iterations: 317/348 = 0.91)
+    min_overall_at_end: 0.75    # measured 38/42 = 0.90 (50 iterations: 316/348 = 0.91, 1 knocked out)
+    max_planner_failures: 3     # measured 0 of 42
   - name: other_parts_improved  # not the paper's parts: the system is object agnostic
     scene: tests/scenes/other_parts.yaml
     strategy: improved
     iterations: 4               # 2 (10 attempts) gave 9/10, then 4/8 and 6/10 with changes that
     seed: 11                    #   12 iterations rate alike (46/57 = 0.81, 44/59 = 0.75); the scene's own seed
     min_matching: 0.90          # measured 20/20 = 1.00
-    min_overall: 0.60           # measured 16/19 = 0.84 (14/20 before the fingers held; session 5, 2 iterations: 9/10; 5/10 without the turned re-look: the forearm hid two parts)
-    min_overall_at_end: 0.60    # measured 16/19 = 0.84
-    max_planner_failures: 2     # measured 1 of 20
+    min_overall: 0.60           # measured 15/20 = 0.75 (16/19 before the insertion, 14/20 before the fingers held; session 5, 2 iterations: 9/10; 5/10 without the turned re-look: the forearm hid two parts)
+    min_overall_at_end: 0.60    # measured 15/20 = 0.75
+    max_planner_failures: 2     # measured 0 of 20
