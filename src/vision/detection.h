@@ -48,7 +48,7 @@ struct PairCost {
   double hu_distance = 0;      // cv::matchShapes distance
   double area_ratio = 0;       // hole area / object area
   bool area_ok = false;        // inside the area filter
-  double fit_rms_m = -1;       // global mode with fit_weight: the outlines' ICP fit error (else -1)
+  double fit_rms_m = -1;       // global mode with fit_weight: the outlines' fit (matcher.h; else -1)
   double cost = 0;
 };
 

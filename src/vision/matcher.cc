@@ -2,6 +2,7 @@
 
 #include <cfloat>
 #include <cmath>
+#include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "common/error.h"
@@ -26,6 +27,52 @@ std::vector<cv::Point2f> Millimetres(const Detection& d, double grow_m) {
 }
 
 }  // namespace
+
+std::vector<double> RadialSignature(const std::vector<cv::Point2f>& contour) {
+  std::vector<double> r(kSignatureBins, 0.0);
+  if (contour.size() < 3) return {};
+  // The outline is walked in 0.5 mm steps; a bin no step fell in (a short arc near the
+  // centroid) takes the larger of its neighbours.
+  const size_t n = contour.size();
+  for (size_t k = 0; k < n; ++k) {
+    const cv::Point2f a = contour[k], b = contour[(k + 1) % n];
+    const double len = std::hypot(b.x - a.x, b.y - a.y);
+    const int steps = std::max(1, static_cast<int>(std::ceil(len / 0.5)));
+    for (int t = 0; t < steps; ++t) {
+      const double u = static_cast<double>(t) / steps;
+      const double x = a.x + u * (b.x - a.x), y = a.y + u * (b.y - a.y);
+      double ang = std::atan2(y, x);
+      if (ang < 0) ang += 2 * M_PI;
+      const int bin = std::min(kSignatureBins - 1,
+                               static_cast<int>(ang / (2 * M_PI) * kSignatureBins));
+      r[bin] = std::max(r[bin], std::hypot(x, y));
+    }
+  }
+  std::vector<double> filled = r;
+  for (int k = 0; k < kSignatureBins; ++k) {
+    if (r[k] > 0) continue;
+    filled[k] = std::max(r[(k + kSignatureBins - 1) % kSignatureBins], r[(k + 1) % kSignatureBins]);
+  }
+  return filled;
+}
+
+double SignatureDistance(const std::vector<double>& a, const std::vector<double>& b) {
+  KITTWIN_DEMAND(a.size() == b.size() && !a.empty());
+  // sum_k (a[k+s] - b[k])^2 = |a|^2 + |b|^2 - 2 (a * b)[s], the circular cross-correlation
+  // for every shift s at once by the DFT.
+  const int n = static_cast<int>(a.size());
+  cv::Mat A(1, n, CV_64F, const_cast<double*>(a.data())), B(1, n, CV_64F,
+                                                             const_cast<double*>(b.data()));
+  cv::Mat FA, FB, prod, corr;
+  cv::dft(A, FA, cv::DFT_COMPLEX_OUTPUT);
+  cv::dft(B, FB, cv::DFT_COMPLEX_OUTPUT);
+  cv::mulSpectrums(FA, FB, prod, 0, /*conjB=*/true);
+  cv::dft(prod, corr, cv::DFT_INVERSE | cv::DFT_SCALE | cv::DFT_REAL_OUTPUT);
+  double best_corr = 0;
+  cv::minMaxLoc(corr, nullptr, &best_corr);
+  const double sum = A.dot(A) + B.dot(B) - 2 * best_corr;
+  return std::sqrt(std::max(0.0, sum) / n);
+}
 
 std::array<double, 7> ContourHu(const std::vector<cv::Point2f>& contour) {
   std::array<double, 7> hu{};
@@ -105,9 +152,13 @@ MatchResult Matcher::Match(const std::vector<Detection>& objects,
     if (om[i].size() >= 3) ohu[i] = ContourHu(om[i]);
   for (int j = 0; j < m; ++j)
     if (hm[j].size() >= 3) hhu[j] = ContourHu(hm[j]);
-  Icp::Params ip;
-  ip.grow_m = p_.expected_gap_m;
-  const Icp icp(ip);
+  // The fit term's radial signatures (global mode only), once per outline.
+  const bool fit = mode == MatchMode::kGlobal && p_.fit_weight > 0;
+  std::vector<std::vector<double>> osig(n), hsig(m);
+  if (fit) {
+    for (int i = 0; i < n; ++i) osig[i] = RadialSignature(om[i]);
+    for (int j = 0; j < m; ++j) hsig[j] = RadialSignature(hm[j]);
+  }
   Eigen::MatrixXd hu(n, m), cost(n, m);
   std::vector<std::vector<bool>> ok(n, std::vector<bool>(m, false));
   for (int i = 0; i < n; ++i) {
@@ -128,13 +179,10 @@ MatchResult Matcher::Match(const std::vector<Detection>& objects,
       pc.area_ok = pc.area_ratio >= p_.area_ratio_min && pc.area_ratio <= p_.area_ratio_max;
       pc.cost = pc.hu_distance +
                 p_.area_weight * std::abs(std::log(std::max(pc.area_ratio, 1e-9) / expected));
-      if (mode == MatchMode::kGlobal && p_.fit_weight > 0 && pc.area_ok &&
-          pc.hu_distance < kForbidden) {
-        std::vector<Eigen::Vector2d> ow, hw;
-        for (const auto& q : o.contour_W) ow.push_back(q.head<2>());
-        for (const auto& q : holes[j].contour_W) hw.push_back(q.head<2>());
-        pc.fit_rms_m = icp.Align(ow, hw, IcpMode::kRobust).rms_m;
-        if (std::isfinite(pc.fit_rms_m)) pc.cost += p_.fit_weight * pc.fit_rms_m * 1000;
+      if (fit && pc.area_ok && pc.hu_distance < kForbidden && !osig[i].empty() &&
+          !hsig[j].empty()) {
+        pc.fit_rms_m = SignatureDistance(osig[i], hsig[j]) / 1000;
+        pc.cost += p_.fit_weight * pc.fit_rms_m * 1000;
       }
       hu(i, j) = pc.hu_distance;
       cost(i, j) = pc.area_ok ? pc.cost : kForbidden;

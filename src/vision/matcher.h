@@ -9,12 +9,12 @@
 //           cost = hu_distance + area_weight * |ln(area_ratio / expected_ratio)|
 //                  + fit_weight * fit_rms_mm,
 //           where the expected ratio is that of the object's outline grown by expected_gap_m and
-//           fit_rms_mm the error of the best fit of the two outlines (robust ICP, the object's
-//           grown by expected_gap_m), computed for the pairs the area filter keeps. Hu moments
+//           fit_rms_mm the RMS difference of the two outlines' radial signatures (farthest
+//           distance from the centroid per 2-degree bin; the object's outline grown by the gap)
+//           at their best relative turn, computed for the pairs the area filter keeps. Hu moments
 //           of two small detailed outlines of the same area (the paper's No.2 and No.5, whose
 //           mismatches were most of Table 1's) nearly tie when the contours are not sharp; the
-//           fit does not (on the rendered cell: 0.7 mm for a part and its pocket, 1.8 for the
-//           other's).
+//           fit does not.
 #pragma once
 
 #include <array>
@@ -56,6 +56,17 @@ class Matcher {
  private:
   Params p_;
 };
+
+/// Angular bins of RadialSignature (2 degrees each).
+inline constexpr int kSignatureBins = 180;
+
+/// The outline's farthest distance from the origin (its centroid) in each of kSignatureBins
+/// angular bins, in the contour's units; empty for fewer than 3 points.
+std::vector<double> RadialSignature(const std::vector<cv::Point2f>& contour_centred);
+
+/// The RMS difference of two radial signatures at the best of every circular shift (the
+/// outlines' fit over rotations, in the signatures' units).
+double SignatureDistance(const std::vector<double>& a, const std::vector<double>& b);
 
 /// Hu moments of a contour (cv::HuMoments(cv::moments(contour))).
 std::array<double, 7> ContourHu(const std::vector<cv::Point2f>& contour);

@@ -181,8 +181,8 @@ testing::Ring NotchedHexagon() {
 
 // The two small detailed parts (a 10-tooth gear and a notched hexagon of about the same area)
 // seen as the overview camera sees them: every outline vertex off by up to 1.5 mm. Their Hu distances to
-// the two pockets then nearly tie; the fit term (the outlines' ICP error, correct pairs ~0.7 mm,
-// swapped ~1.8 mm on the rendered cell) separates them.
+// the two pockets then nearly tie; the fit term (the radial signatures' difference) separates
+// them by more than a millimetre.
 TEST(MatcherTest, TheFitTermSeparatesSmallDetailedPartsOfTheSameArea) {
   const testing::Ring shapes[2] = {SmallGear(), NotchedHexagon()};
   Rng rng(7);
@@ -210,10 +210,12 @@ TEST(MatcherTest, TheFitTermSeparatesSmallDetailedPartsOfTheSameArea) {
     for (const auto& m : without.matches) ok_hu = ok_hu && m.hole == m.object + 10;
     right_fit += ok;
     right_hu += ok_hu;
+    double fit[2][2];
     for (const auto& pc : with.pairs) {
       EXPECT_GE(pc.fit_rms_m, 0.0);  // computed for every feasible pair in global mode
-      if (pc.hole == pc.object + 10) EXPECT_LT(pc.fit_rms_m, 0.0012);
+      fit[pc.object][pc.hole - 10] = pc.fit_rms_m;
     }
+    for (int i = 0; i < 2; ++i) EXPECT_LT(fit[i][i] + 0.001, fit[i][1 - i]) << i;
   }
   EXPECT_EQ(right_fit, trials);
   EXPECT_LT(right_hu, trials) << "the case no longer needs the fit term";
