@@ -205,10 +205,9 @@ KittingTask::Move KittingTask::Insert(const Eigen::Vector2d& xy, double yaw, dou
   // go over the plate). The part and the plate are by design where it goes, so the box and the
   // held part are left out; the fingers, still closed on the part, are checked against the
   // parts placed around it as they are (no margin), and go less deep where they would meet one.
-  hide_box_ = true;
-  const std::vector<PerceivedObstacle> placed = in_box_;
-  for (PerceivedObstacle& o : in_box_) o.margin_m = 0.0;
-  SetObstacles(obstacle_skip_, obstacle_extra_);
+  std::vector<PerceivedObstacle> placed = in_box_;
+  for (PerceivedObstacle& o : placed) o.margin_m = 0.0;
+  motion_.SetObstacles(placed);
   if (contact_position_ >= 0) motion_.SetFingerPosition(contact_position_);
   const robot::JointVector q = hw_.arm->GetState().q;
   const double now_z = (cell_.X_WR * hw_.arm->GetState().X_BF * cell_.X_FT).translation().z();
@@ -219,8 +218,6 @@ KittingTask::Move KittingTask::Insert(const Eigen::Vector2d& xy, double yaw, dou
     in = motion_.PlanLine(q, FlangeForTool({xy.x(), xy.y(), in_z}, yaw, cell_.X_FT));
     if (in.ok()) break;
   }
-  hide_box_ = false;
-  in_box_ = placed;
   SetObstacles(obstacle_skip_, obstacle_extra_);
   if (!in.ok()) return Move::kOk;  // let go where it is
   KITTWIN_LOG(kDebug, "insert: " << (now_z - in_z) * 1000 << " mm down, the part "
@@ -351,7 +348,7 @@ void KittingTask::SetObstacles(int skip_object, std::optional<PerceivedObstacle>
     const Blob& b = report_.objects[i];
     obs.push_back({"object_" + std::to_string(i), b.outline_W, table_z, b.top_z_W});
   }
-  if (!report_.holes.empty() && !hide_box_) {
+  if (!report_.holes.empty()) {
     std::vector<Eigen::Vector2d> pts;
     double top = table_z;
     for (const Blob& h : report_.holes) {

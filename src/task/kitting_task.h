@@ -156,7 +156,6 @@ class KittingTask {
   // whose open fingers would otherwise knock it out of its pocket.
   std::vector<PerceivedObstacle> in_box_;
   bool hide_in_box_ = false;  // SetObstacles leaves in_box_ out (a descent past them)
-  bool hide_box_ = false;     // SetObstacles leaves the box out (the insertion into a pocket)
   double reach_open_ = 0.0, reach_close_ = 0.0;  // fingers beyond the tool point (Motion)
   int opening_ = 0;                              // finger position the hand opens to
   std::optional<hw::GripperMode> mode_;          // the gripper's mode, once set

@@ -181,8 +181,9 @@ MatchResult Matcher::Match(const std::vector<Detection>& objects,
                 p_.area_weight * std::abs(std::log(std::max(pc.area_ratio, 1e-9) / expected));
       if (fit && pc.area_ok && pc.hu_distance < kForbidden && !osig[i].empty() &&
           !hsig[j].empty()) {
-        pc.fit_rms_m = SignatureDistance(osig[i], hsig[j]) / 1000;
-        pc.cost += p_.fit_weight * pc.fit_rms_m * 1000;
+        const double fit_mm = SignatureDistance(osig[i], hsig[j]);  // the outlines are in mm
+        pc.fit_rms_m = fit_mm / 1000;
+        pc.cost += p_.fit_weight * fit_mm;
       }
       hu(i, j) = pc.hu_distance;
       cost(i, j) = pc.area_ok ? pc.cost : kForbidden;

@@ -41,7 +41,7 @@ class Matcher {
                                       // cost more matches than it saved)
     double expected_gap_m = 0.00225;  // clearance per side the box gives (cell description)
     bool grow_objects = true;         // compare the hole with the object's outline grown by the gap
-    double fit_weight = 0.02;         // global: weight of the fit term, per mm of ICP error
+    double fit_weight = 0.02;         // global: weight of the fit term, per mm of signature RMS
     /// Declared keys: hu_method, area_ratio_min, area_ratio_max, area_weight, expected_gap_m,
     /// grow_objects, fit_weight.
     static Params Read(const ParamSet& p);

@@ -50,15 +50,20 @@ TEST(StrategyParams, ImprovedHasEveryImprovementOnAndEachSwitchesAlone) {
   EXPECT_EQ(StrategyParams::FromParamSet("paper", view).parts_view, "parts_top");
 }
 
+// FromParamSet(strategy, p) throws an InputError whose message names `key`.
+void ExpectErrorNaming(const std::string& strategy, const ParamSet& p, const std::string& key) {
+  try {
+    StrategyParams::FromParamSet(strategy, p);
+    ADD_FAILURE() << "no InputError for " << key;
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+  }
+}
+
 TEST(StrategyParams, BadInputNamesTheKey) {
   ParamSet typo("scene.yaml: strategy");
   typo.Set("robust_icq", "true");
-  try {
-    StrategyParams::FromParamSet("paper", typo);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("robust_icq"), std::string::npos);
-  }
+  ExpectErrorNaming("paper", typo, "robust_icq");
   ParamSet range("s");
   range.Set("grip_force", "300");
   EXPECT_THROW(StrategyParams::FromParamSet("paper", range), InputError);
@@ -71,12 +76,7 @@ TEST(StrategyParams, BadInputNamesTheKey) {
   EXPECT_THROW(StrategyParams::FromParamSet("paper", grasps), InputError);
   ParamSet deep("scene.yaml: strategy");  // the fingertips would reach the plate
   deep.Set("insert_depth_m", "0.007");
-  try {
-    StrategyParams::FromParamSet("improved", deep);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("insert_depth_m"), std::string::npos);
-  }
+  ExpectErrorNaming("improved", deep, "insert_depth_m");
   deep.Set("fingertip_clearance_m", "0.01");
   EXPECT_DOUBLE_EQ(StrategyParams::FromParamSet("improved", deep).insert_depth_m, 0.007);
 }
