@@ -239,11 +239,13 @@ class Scorer : public task::TaskObserver {
                                       << ") mm off its target");
       }
     }
-    if (e == task::TaskEvent::kFinalGraspClosed || e == task::TaskEvent::kReleased) {
+    if (e == task::TaskEvent::kFinalGraspClosed || e == task::TaskEvent::kReleased ||
+        e == task::TaskEvent::kBeforeRelease) {
       KITTWIN_LOG(kDebug, "truth: " << scene_.parts[part].name << " at "
                                     << world_.TruePartPose(part).translation().transpose()
-                                    << (e == task::TaskEvent::kReleased ? " when released"
-                                                                        : " when grasped"));
+                                    << (e == task::TaskEvent::kReleased        ? " when released"
+                                        : e == task::TaskEvent::kBeforeRelease ? " before the release"
+                                                                               : " when grasped"));
     }
     if (e == task::TaskEvent::kBeforeFirstGrasp) {
       prev_ = xy;
@@ -291,6 +293,16 @@ class Scorer : public task::TaskObserver {
              (a.message.empty() ? "" : ": " + a.message);
     r.sim_s = a.t_end_s - a.t_start_s;
     r.wall_s = wall_of_attempt ? wall_of_attempt() : 0.0;
+    KITTWIN_LOG(kDebug, "truth: " << r.part_name << " at "
+                                  << world_.TruePartPose(r.part).translation().transpose()
+                                  << " at the end of its attempt");
+    if (world_.TruePartPose(r.part).translation().z() > 0.1) {
+      std::string touching;
+      for (int l = 0; l < world_.num_links(); ++l)
+        if (world_.LinkTouches(l, r.part, 0.002)) touching += " " + world_.link_name(l);
+      KITTWIN_LOG(kDebug, "truth: " << r.part_name << " hangs on" << touching << ", penetration "
+                                    << world_.MaxPenetration(r.part) * 1000 << " mm");
+    }
     for (int part : placed_)  // who knocked whom out (-vv)
       if (!InPocket(part)) {
         KITTWIN_LOG(kDebug, "truth: " << scene_.parts[part].name << " is out of its pocket after "

@@ -195,11 +195,27 @@ bool KittingTask::Close() {
                                      << " gPO " << int(st.gPO[0]) << " " << int(st.gPO[1]) << " "
                                      << int(st.gPO[2]));
   contact_position_ = std::min({st.gPO[0], st.gPO[1], st.gPO[2]});
+  last_contact_ = contact_position_;
   return st.FingersInContact() >= 2;
 }
 
+double KittingTask::PredictReleaseRaise(const Eigen::Vector2d& xy, double yaw, double z,
+                                       double max) {
+  // Only the placed parts: the descent's other obstacles (the box, the table's parts) are far
+  // from a hand over its pocket, and the part it will hold is by design inside its outline.
+  motion_.SetObstacles(in_box_);
+  motion_.SetFingerPosition(std::max(p_.open_position, last_contact_ - p_.box_release_margin));
+  double raise = 0.0;
+  for (; raise <= max + 1e-9; raise += 0.002) {
+    if (motion_.IsFree(FlangeForTool({xy.x(), xy.y(), z + raise}, yaw, cell_.X_FT))) break;
+  }
+  motion_.SetFingerPosition(opening_);
+  SetObstacles(obstacle_skip_, obstacle_extra_);
+  return raise;
+}
+
 KittingTask::Move KittingTask::Insert(const Eigen::Vector2d& xy, double yaw, double plate_z,
-                                      AttemptReport* a) {
+                                      double extra_m, double depth_m, AttemptReport* a) {
   // Into the pocket before letting go: its walls then hold the part while the fingers open
   // (they open one after another and push it across by millimetres, onto the rim when it is let
   // go over the plate). The part and the plate are by design where it goes, so the box and the
@@ -212,7 +228,8 @@ KittingTask::Move KittingTask::Insert(const Eigen::Vector2d& xy, double yaw, dou
   const robot::JointVector q = hw_.arm->GetState().q;
   const double now_z = (cell_.X_WR * hw_.arm->GetState().X_BF * cell_.X_FT).translation().z();
   MotionPlan in;
-  double in_z = plate_z - p_.insert_depth_m;
+  const double deepest = std::max(p_.insert_depth_m, depth_m - 0.002);
+  double in_z = plate_z - std::min(p_.insert_depth_m + std::max(0.0, extra_m), deepest);
   for (; in_z < now_z - 1e-3; in_z += 0.002) {
     ++a->plans;
     in = motion_.PlanLine(q, FlangeForTool({xy.x(), xy.y(), in_z}, yaw, cell_.X_FT));
@@ -514,7 +531,26 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
   }
 
   // 3. The final grasp, from the same pose as the last one; the part's centroid is `shift` away
-  // from the tool point.
+  // from the tool point. Where the release over the pocket would have to be raised (its closed
+  // fingers meet a placed part lower down; the part would then fall onto the rim), the part is
+  // grasped that much higher instead (max_grasp_raise_m), so that it is let go low.
+  if (p_.max_grasp_raise_m > 0 && p_.placed_as_obstacles && !in_box_.empty() &&
+      last_contact_ >= 0) {
+    const double rot = perception_.HoleRotation(last, overview_hole, p_.robust_icp);
+    const double yaw_p = yaw_g + rot;
+    const Eigen::Vector2d xy = overview_hole.centroid_W - CarriedOffset(shift, yaw_g, yaw_p);
+    const double z = overview_hole.top_z_W + p_.release_gap_m + GraspToolZ(support_z) -
+                     (top_z - height);
+    const double need = PredictReleaseRaise(xy, yaw_p, z, p_.max_release_raise_m);
+    const double room = top_z - support_z - p_.fingertip_clearance_m - p_.raised_grasp_hold_m;
+    const double raise = std::clamp(std::min(need, p_.max_grasp_raise_m), 0.0, std::max(0.0, room));
+    if (need > 0) {
+      KITTWIN_LOG(kDebug, "object " << obj << ": its release would be raised " << need * 1000
+                                    << " mm beside the placed parts; grasped " << raise * 1000
+                                    << " mm higher");
+    }
+    support_z += raise;
+  }
   bool held = false;
   if (descend_and_close(last, &held) != Move::kOk) return;
   if (!held) {
@@ -628,7 +664,13 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
     // fingers clear the neighbours, and the part (by design touching the box) is not a finger.
     motion_.SetHeld(std::nullopt, Pose::Identity());
     if (p_.insert_depth_m > 0) {
-      if (Move m = Insert(xy, yaw, z - p_.release_gap_m, &a); m != Move::kOk) return m;
+      // How much higher than fingertip_clearance_m over its bottom the fingers hold the part.
+      const double extra = z - hole.top_z_W - p_.release_gap_m - reach_close_ -
+                           p_.fingertip_clearance_m;
+      if (Move m = Insert(xy, yaw, z - p_.release_gap_m, extra, std::abs(hole.step_m), &a);
+          m != Move::kOk) {
+        return m;
+      }
     }
     if (observer_) observer_->OnEvent(TaskEvent::kBeforeRelease, a);
     Open(/*in_box=*/true);

@@ -112,7 +112,14 @@ class KittingTask {
   void Open(bool in_box = false);
   // insert_depth_m: the held part, over its pocket with its bottom at plate_z (the plate top),
   // lowered into it by up to that depth, less where the fingers would meet a placed part.
-  Move Insert(const Eigen::Vector2d& xy, double yaw, double plate_z, AttemptReport* a);
+  // `extra_m`: how much higher than fingertip_clearance_m over the part's bottom the fingers hold
+  // it (a grasp raised by max_grasp_raise_m): that much deeper, within the pocket's `depth_m`.
+  Move Insert(const Eigen::Vector2d& xy, double yaw, double plate_z, double extra_m,
+              double depth_m, AttemptReport* a);
+  // max_grasp_raise_m: how much higher than the tool point z a release at (xy, yaw) would have
+  // to let go for its fingers, at the last grasp's closing opened to the box release, to clear
+  // the placed parts: 0, 2 mm, ... up to `max` (more than `max` when none clears).
+  double PredictReleaseRaise(const Eigen::Vector2d& xy, double yaw, double z, double max);
   // With check_hold: true if at least two fingers report contact (gDT 2); else the attempt is
   // marked grasp lost at `stage` and false returned.
   bool StillHolding(AttemptReport& a, const std::string& stage);
@@ -160,6 +167,7 @@ class KittingTask {
   int opening_ = 0;                              // finger position the hand opens to
   std::optional<hw::GripperMode> mode_;          // the gripper's mode, once set
   int contact_position_ = -1;                    // where the last close stopped (counts)
+  int last_contact_ = -1;                        //   the same, kept after the release
   bool narrow_release_ = false;                  // the hand was last opened only just free
   int hand_position_ = 0;                        // where Open() last put the fingers (counts)
   int obstacle_skip_ = -1;                       // the last SetObstacles arguments

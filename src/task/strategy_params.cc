@@ -61,6 +61,7 @@ StrategyParams StrategyParams::Build(const std::string& strategy, const ParamSet
     s.max_regrasp_raise_m = 0.012;
     s.release_past_placed = true;
     s.insert_depth_m = 0.005;
+    s.max_grasp_raise_m = 0.012;
     s.check_hold = true;
     s.max_relooks = 2;
     s.max_pick_retries = 2;
@@ -97,6 +98,8 @@ StrategyParams StrategyParams::Build(const std::string& strategy, const ParamSet
   s.max_regrasp_raise_m = p.Double("max_regrasp_raise_m", s.max_regrasp_raise_m, 0.0, 0.05);
   s.release_past_placed = p.Bool("release_past_placed", s.release_past_placed);
   s.insert_depth_m = p.Double("insert_depth_m", s.insert_depth_m, 0.0, 0.05);
+  s.max_grasp_raise_m = p.Double("max_grasp_raise_m", s.max_grasp_raise_m, 0.0, 0.05);
+  s.raised_grasp_hold_m = p.Double("raised_grasp_hold_m", s.raised_grasp_hold_m, 0.0, 0.1);
   s.check_hold = p.Bool("check_hold", s.check_hold);
   s.max_relooks = p.Int("max_relooks", s.max_relooks, 0, 2);
   s.max_pick_retries = p.Int("max_pick_retries", s.max_pick_retries, 0, 10);

@@ -28,6 +28,12 @@ struct StrategyParams {
   double max_release_raise_m = 0.0;  // when the fingers would meet one: release higher, up to this
   double max_regrasp_raise_m = 0.0;  //   and a correction's grasp higher over the plate, up to this
   bool release_past_placed = false;  //   no height clears them: descend past them all the same
+  // Before the final grasp, the release over the pocket is predicted (the hole's overview, the
+  // rotation and the last grasp's closing): where its closed fingers would meet a placed part,
+  // the part is grasped higher by what the release would be raised, up to this, and never with
+  // the fingertips less than raised_grasp_hold_m under its top: the release then stays low.
+  double max_grasp_raise_m = 0.0;
+  double raised_grasp_hold_m = 0.015;
   // After the descent over the pocket, lower the part this far below the plate top before
   // letting go (the fingers checked against the placed parts only; less where they would meet
   // one): the pocket's walls then hold it while the fingers open. At most

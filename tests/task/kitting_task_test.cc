@@ -217,6 +217,47 @@ TEST(KittingTask, ThePartIsLoweredIntoItsPocketBeforeTheFingersOpen) {
     EXPECT_NEAR(blocked.world.box_release_bottoms[k], blocked.world.box_top_z + 0.003, 1e-9) << k;
 }
 
+// improved: where the release over a pocket would have to be raised (its closed fingers meet
+// a placed part lower down), the part is grasped that much higher instead (max_grasp_raise_m),
+// and goes as much deeper into its pocket before the fingers open; with the key off it is
+// grasped as low as ever.
+TEST(KittingTask, APartWhoseReleaseWouldBeRaisedIsGraspedHigher) {
+  // Over the box, with a placed part in the planner's scene, the tool point must stay 6 mm over
+  // the usual release height (3 mm gap + 8 mm fingertip clearance over the plate).
+  auto blocked_below = [](Fixture& f, double tool_z) {
+    f.motion.free_pose = [&f, tool_z](const Pose& X_WF) {
+      const Pose X_WT = X_WF * f.cell.X_FT;
+      bool placed = false;
+      for (const std::string& n : f.motion.current_obstacles) placed |= n.rfind("placed_", 0) == 0;
+      return !(placed && X_WT.translation().y() < -0.2 && X_WT.translation().z() < tool_z - 1e-6);
+    };
+  };
+  Fixture f;
+  const double release_tool_z = f.world.box_top_z + 0.003 + 0.008;
+  blocked_below(f, release_tool_z + 0.006);
+  const TaskReport r = f.Run("improved");
+  ASSERT_EQ(r.attempts.size(), 3u);
+  for (const AttemptReport& a : r.attempts)
+    EXPECT_EQ(a.status, AttemptStatus::kPlaced) << a.object << " " << a.stage;
+  for (size_t k = 0; k < 3; ++k) {
+    const int obj = r.attempts[k].object;
+    // The first part has no placed neighbour; the others are held 6 mm higher over their bottom.
+    EXPECT_NEAR(f.world.last_grasp_below_tool.at(obj), k == 0 ? 0.008 : 0.014, 1e-9) << k;
+    // 5 mm into the pocket, and 6 mm more for a higher grasp (the pocket is 15 mm deep).
+    EXPECT_NEAR(f.world.box_release_bottoms.at(k), f.world.box_top_z - (k == 0 ? 0.005 : 0.011),
+                1e-9)
+        << k;
+  }
+  for (int i = 0; i < 3; ++i) EXPECT_LT(f.world.PositionError(i, i), 1e-6) << i;
+
+  Fixture off;
+  blocked_below(off, release_tool_z + 0.006);
+  ParamSet p;
+  p.Set("max_grasp_raise_m", "0");
+  off.Run("improved", 1, p);
+  for (const auto& [obj, below] : off.world.last_grasp_below_tool) EXPECT_NEAR(below, 0.008, 1e-9);
+}
+
 // improved: the hand's status after the lift says the part fell out; the task looks for it where
 // it was and tries again (max_pick_retries); without retries the attempt is a lost grasp at the
 // lift, and paper (no check_hold) carries the empty hand on and "places" nothing.

@@ -55,6 +55,7 @@ struct FakeWorld {
   std::map<std::pair<int, int>, Eigen::Vector2d> release_error;
   std::map<int, int> releases;
   std::vector<double> box_release_bottoms;  // the held part's bottom at each release over the box
+  std::map<int, double> last_grasp_below_tool;  // object: its bottom below the tool, last closing
   std::vector<int> never_grasp;  // objects the fingers slide off
   // Object i falls out of the hand where it was grasped at the first motion after its n-th
   // closing (the fingers then close on past it).
@@ -112,6 +113,7 @@ struct FakeWorld {
       }
       o.held = true;
       o.below_tool = tool_z - o.z;
+      last_grasp_below_tool[static_cast<int>(i)] = o.below_tool;
       o.offset_T = Eigen::Rotation2Dd(-ToolYaw()) * (o.xy - ToolXy());
       o.yaw_T = o.yaw - ToolYaw();
       return true;
@@ -413,7 +415,9 @@ class MockMotion : public Motion {
   void SetFingerPosition(int position) override { finger_positions.push_back(position); }
   void SetFingerMode(robot::GripperMode mode) override { finger_modes.push_back(mode); }
   double FingerReach(int, int) override { return 0.0; }  // the fake's fingers end at the tool point
-  bool IsFree(const Pose&) override { return true; }
+  // IsFree's answer (default: every pose is free); current_obstacles says what it is checked with.
+  std::function<bool(const Pose&)> free_pose;
+  bool IsFree(const Pose& X_WF) override { return !free_pose || free_pose(X_WF); }
   std::vector<int> finger_positions;
   std::vector<robot::GripperMode> finger_modes;
 
