@@ -11,6 +11,7 @@ namespace kittwin::task {
 
 namespace {
 constexpr double kReleaseRaiseStep = 0.004;  // m, steps of a higher release (max_release_raise_m)
+constexpr double kMaxDriftTurn = 0.26;       // rad: a larger turn between two looks is not a drift
 }  // namespace
 
 const char* ToString(PlanOutcome o) {
@@ -497,6 +498,12 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
   // (Centring the next grasp on the part instead would start a new closing slip that no look
   // measures.)
   Eigen::Vector2d seen_xy = b->centroid_W;
+  // grasp_drift_fraction: a part that each closing still moves (the loop ends unsettled) is
+  // expected to move on by this fraction of the last grasp's move, and to turn by as much, in the
+  // final closing. The first look is before any grasp and does not count.
+  std::optional<Blob> prev_look;
+  Eigen::Vector2d drift = Eigen::Vector2d::Zero();
+  double drift_turn = 0.0;
   while (true) {
     bool held = false;
     if (descend_and_close(last, &held) != Move::kOk) return;
@@ -515,6 +522,17 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
     }
     const Eigen::Vector2d moved = again->centroid_W - seen_xy;  // by this grasp and release
     a.slip_measured_W = moved;
+    const bool settled = moved.norm() <= p_.regrasp_threshold_m;
+    drift.setZero();
+    drift_turn = 0.0;
+    if (p_.regrasp_until_settled && p_.grasp_drift_fraction > 0 && prev_look && !settled) {
+      drift = p_.grasp_drift_fraction * moved;
+      // Two views of the same part a few degrees apart: ICP from the identity (a larger answer
+      // is a symmetry of its outline, not a turn).
+      const double turned = perception_.HoleRotation(*prev_look, *again, false);
+      if (std::abs(turned) < kMaxDriftTurn) drift_turn = p_.grasp_drift_fraction * turned;
+    }
+    prev_look = *again;
     seen_xy = again->centroid_W;
     shift = again->centroid_W - grasp_xy;
     last = *again;
@@ -524,19 +542,24 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
     KITTWIN_LOG(kDebug, "release moved object " << obj << " by " << moved.norm() * 1000
                                                 << " mm; it is " << shift.norm() * 1000
                                                 << " mm from the grasp centre");
-    if (!p_.regrasp_until_settled || moved.norm() <= p_.regrasp_threshold_m ||
-        a.grasps + 1 >= final_at) {
+    if (!p_.regrasp_until_settled || settled || a.grasps + 1 >= final_at) {
       break;
     }
   }
 
+  if (drift.norm() > 0 || drift_turn != 0.0) {
+    KITTWIN_LOG(kDebug, "object " << obj << " still moves with each grasp: the final one is "
+                                  << "expected to move it " << drift.norm() * 1000 << " mm more, "
+                                  << "turn it " << drift_turn * 180 / M_PI << " deg");
+  }
+  shift += drift;
   // 3. The final grasp, from the same pose as the last one; the part's centroid is `shift` away
   // from the tool point. Where the release over the pocket would have to be raised (its closed
   // fingers meet a placed part lower down; the part would then fall onto the rim), the part is
   // grasped that much higher instead (max_grasp_raise_m), so that it is let go low.
   if (p_.max_grasp_raise_m > 0 && p_.placed_as_obstacles && !in_box_.empty() &&
       last_contact_ >= 0) {
-    const double rot = perception_.HoleRotation(last, overview_hole, p_.robust_icp);
+    const double rot = perception_.HoleRotation(last, overview_hole, p_.robust_icp) - drift_turn;
     const double yaw_p = yaw_g + rot;
     const Eigen::Vector2d xy = overview_hole.centroid_W - CarriedOffset(shift, yaw_g, yaw_p);
     const double z = overview_hole.top_z_W + p_.release_gap_m + GraspToolZ(support_z) -
@@ -590,7 +613,7 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
     hole = *h;
   }
   if (!StillHolding(a, "carry")) return;
-  const double rotation = perception_.HoleRotation(last, hole, p_.robust_icp);
+  const double rotation = perception_.HoleRotation(last, hole, p_.robust_icp) - drift_turn;
   a.place_rotation_rad = rotation;
   KITTWIN_LOG(kDebug, "ICP: object " << obj << " turns " << rotation * 180 / M_PI << " deg");
   const double yaw_p = yaw_g + rotation;

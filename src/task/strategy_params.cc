@@ -52,6 +52,7 @@ StrategyParams StrategyParams::Build(const std::string& strategy, const ParamSet
     s.robust_icp = true;
     s.regrasp_until_settled = true;
     s.max_grasps = 4;
+    s.grasp_drift_fraction = 0.5;
     s.check_trajectories = true;
     s.max_replans = 4;
     s.closed_loop_place = true;
@@ -79,6 +80,7 @@ StrategyParams StrategyParams::Build(const std::string& strategy, const ParamSet
   s.regrasp_until_settled = p.Bool("regrasp_until_settled", s.regrasp_until_settled);
   s.regrasp_threshold_m = p.Double("regrasp_threshold_m", s.regrasp_threshold_m, 0.0, 0.05);
   s.max_grasps = p.Int("max_grasps", s.max_grasps, 1, 10);
+  s.grasp_drift_fraction = p.Double("grasp_drift_fraction", s.grasp_drift_fraction, 0.0, 1.0);
   s.check_trajectories = p.Bool("check_trajectories", s.check_trajectories);
   s.max_replans = p.Int("max_replans", s.max_replans, 0, 50);
   s.closed_loop_place = p.Bool("closed_loop_place", s.closed_loop_place);

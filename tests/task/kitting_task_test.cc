@@ -109,6 +109,39 @@ TEST(KittingTask, ImprovedStrategyGraspsAgainUntilThePartStopsMoving) {
   for (int i = 0; i < 3; ++i) EXPECT_LT(f.world.PositionError(i, i), 1e-6);
 }
 
+// improved: a part that every closing moves 2 mm and turns 0.02 rad (above both thresholds)
+// is still moving when max_grasps ends the loop; the final grasp is expected to move it on by
+// grasp_drift_fraction of the last measured move and turn. With the whole of it the part lands
+// exactly; with none it is off by the final closing's move and turn (closed loop off, so that no
+// correction hides it).
+TEST(KittingTask, APartThatEachGraspStillMovesIsExpectedToMoveOnInTheFinalGrasp) {
+  auto run = [](const std::string& fraction, FakeWorld* out) {
+    Fixture f;
+    for (int i = 0; i < 3; ++i)
+      for (int n = 1; n <= 4; ++n) {
+        f.world.slip_at_closing[{i, n}] = Eigen::Vector2d(0.002, 0.0);
+        f.world.turn_at_closing[{i, n}] = 0.02;
+      }
+    ParamSet p;
+    p.Set("grasp_drift_fraction", fraction);
+    p.Set("closed_loop_place", "false");
+    for (const AttemptReport& a : f.Run("improved", 1, p).attempts) {
+      EXPECT_EQ(a.status, AttemptStatus::kPlaced) << a.stage;
+      EXPECT_EQ(a.grasps, 4);  // three measuring grasps, none settled, and the final one
+    }
+    *out = f.world;
+  };
+  FakeWorld all, none;
+  run("1", &all);
+  run("0", &none);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_LT(all.PositionError(i, i), 1e-6) << i;
+    EXPECT_LT(std::abs(all.AngleError(i, i)), 1e-6) << i;
+    EXPECT_NEAR(none.PositionError(i, i), 0.002, 1e-6) << i;
+    EXPECT_NEAR(std::abs(none.AngleError(i, i)), 0.02, 1e-6) << i;
+  }
+}
+
 // improved: a part seen narrower than pinch_below_width_m across its axis is grasped in pinch
 // mode, the others in the base mode; the planner's model follows every switch, and paper never
 // switches.

@@ -51,6 +51,7 @@ struct FakeWorld {
   double pocket_depth = 0.015;
   // Scripted disturbances: world-frame shift of object i at its n-th closing (1-based).
   std::map<std::pair<int, int>, Eigen::Vector2d> slip_at_closing;
+  std::map<std::pair<int, int>, double> turn_at_closing;  // ... and its turn (rad)
   // World-frame error added to object i at its n-th release over a pocket.
   std::map<std::pair<int, int>, Eigen::Vector2d> release_error;
   std::map<int, int> releases;
@@ -106,6 +107,10 @@ struct FakeWorld {
       if (auto it = slip_at_closing.find({static_cast<int>(i), o.closings});
           it != slip_at_closing.end()) {
         o.xy += it->second;
+      }
+      if (auto it = turn_at_closing.find({static_cast<int>(i), o.closings});
+          it != turn_at_closing.end()) {
+        o.yaw += it->second;
       }
       if (std::find(never_grasp.begin(), never_grasp.end(), static_cast<int>(i)) !=
           never_grasp.end()) {
