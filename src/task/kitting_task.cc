@@ -849,11 +849,18 @@ TaskReport KittingTask::Run(Rng& rng, TaskObserver* observer) {
   for (size_t i = order.size(); i > 1; --i) {
     std::swap(order[i - 1], order[order_rng.UniformInt(0, static_cast<int64_t>(i) - 1)]);
   }
-  report_.order = order;
+  std::vector<AttemptReport> deferred(order.size());  // defer_blocked_picks: the first try
+  std::vector<bool> was_deferred(order.size(), false);
   for (size_t k = 0; k < order.size(); ++k) {
     AttemptReport a;
-    a.order = static_cast<int>(k);
+    a.order = static_cast<int>(report_.attempts.size());
     a.object = order[k];
+    if (was_deferred[a.object]) {
+      const AttemptReport& first = deferred[a.object];
+      a.plans = first.plans;
+      a.replans = first.replans;
+      a.retries = 1;
+    }
     a.object_centroid_W = report_.objects[a.object].centroid_W;
     a.hole = report_.matches[a.object];
     if (a.hole >= 0) a.hole_centroid_W = report_.holes[a.hole].centroid_W;
@@ -873,6 +880,17 @@ TaskReport KittingTask::Run(Rng& rng, TaskObserver* observer) {
       a.message.clear();
       Attempt(a.object, a);
     }
+    // No plan reached the part before the hand touched it (a neighbour on the table stands where
+    // every grasp's fingers would be): try it again after the others, which may have cleared it.
+    if (p_.defer_blocked_picks && a.status == AttemptStatus::kPlanner && a.grasps == 0 &&
+        !was_deferred[a.object] && k + 1 < order.size()) {
+      KITTWIN_LOG(kInfo, "object " << a.object << ": " << a.stage << " failed (" << a.message
+                                   << "); trying it again after the others");
+      was_deferred[a.object] = true;
+      deferred[a.object] = a;
+      order.push_back(a.object);
+      continue;
+    }
     if (a.status != AttemptStatus::kPlaced) {
       // Whatever happened, do not carry a part on to the next one.
       motion_.SetHeld(std::nullopt, Pose::Identity());
@@ -882,6 +900,7 @@ TaskReport KittingTask::Run(Rng& rng, TaskObserver* observer) {
     report_.attempts.push_back(a);
     if (observer_) observer_->OnAttempt(a);
   }
+  report_.order = order;
   observer_ = nullptr;
   return report_;
 }

@@ -64,7 +64,7 @@ struct AttemptReport {
 struct TaskReport {
   std::vector<Blob> objects, holes;  // the overviews
   std::vector<int> matches;          // hole per object
-  std::vector<int> order;            // objects in the order tried
+  std::vector<int> order;            // objects in the order tried (a deferred one twice)
   std::vector<AttemptReport> attempts;
 };
 

@@ -66,6 +66,7 @@ StrategyParams StrategyParams::Build(const std::string& strategy, const ParamSet
     s.check_hold = true;
     s.max_relooks = 2;
     s.max_pick_retries = 2;
+    s.defer_blocked_picks = true;
     s.max_place_corrections = 4;
     s.preshape_fingers = true;
     s.preshape_turn_step_rad = 15 * M_PI / 180;
@@ -105,6 +106,7 @@ StrategyParams StrategyParams::Build(const std::string& strategy, const ParamSet
   s.check_hold = p.Bool("check_hold", s.check_hold);
   s.max_relooks = p.Int("max_relooks", s.max_relooks, 0, 2);
   s.max_pick_retries = p.Int("max_pick_retries", s.max_pick_retries, 0, 10);
+  s.defer_blocked_picks = p.Bool("defer_blocked_picks", s.defer_blocked_picks);
   s.escape_up = p.Bool("escape_up", s.escape_up);
   s.seated_check = p.Bool("seated_check", s.seated_check);
   s.seated_margin_m = p.Double("seated_margin_m", s.seated_margin_m, 0.0, 0.05);

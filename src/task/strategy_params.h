@@ -45,6 +45,9 @@ struct StrategyParams {
   int max_relooks = 0;       // close look found nothing: look again with the hand turned 90 degrees
   bool check_hold = false;   // after the lift and the hole's look: do the fingers still hold it?
   int max_pick_retries = 0;  // a part lost on the way: look where it was and try it again
+  // No plan reaches a part before the hand touches it (its neighbours on the table stand where
+  // every grasp's fingers would be): try it again once, after the others.
+  bool defer_blocked_picks = false;
   bool preshape_fingers = false;  // open the hand only as wide as the perceived scene allows:
   int approach_position = 150;    //   the widest of open_position, +preshape_step, ... up to
   int release_margin = 60;        // a release opens this many counts beyond the contact

@@ -291,6 +291,47 @@ TEST(KittingTask, APartWhoseReleaseWouldBeRaisedIsGraspedHigher) {
   for (const auto& [obj, below] : off.world.last_grasp_below_tool) EXPECT_NEAR(below, 0.008, 1e-9);
 }
 
+// improved: a part whose grasp descent no plan reaches while another part lies on the table
+// (its neighbours stand where the fingers would be) is tried again after the others
+// (defer_blocked_picks), and placed; without that it is a planner failure.
+TEST(KittingTask, APickBlockedByItsNeighboursIsTriedAgainAfterThem) {
+  auto block = [](Fixture& f) {
+    f.motion.line_blocked = [&f](const Pose& X_WF) {
+      const Pose X_WT = X_WF * f.cell.X_FT;
+      bool others = false;
+      for (const std::string& n : f.motion.current_obstacles)
+        others |= n == "object_0" || n == "object_2";
+      return others && (X_WT.translation().head<2>() - f.world.objects[1].xy).norm() < 0.005 &&
+             X_WT.translation().z() < 0.02;
+    };
+  };
+  // A seed whose random order does not try object 1 last (then nothing blocks it).
+  uint64_t seed = 1;
+  while (Fixture().Run("improved", seed).order.back() == 1) ++seed;
+  Fixture off;
+  block(off);
+  ParamSet p;
+  p.Set("defer_blocked_picks", "false");
+  const TaskReport r_off = off.Run("improved", seed, p);
+  for (const AttemptReport& a : r_off.attempts) {
+    EXPECT_EQ(a.status, a.object == 1 ? AttemptStatus::kPlanner : AttemptStatus::kPlaced)
+        << a.object;
+    if (a.object == 1) EXPECT_EQ(a.stage, "descend_object");
+  }
+
+  Fixture f;
+  block(f);
+  const TaskReport r = f.Run("improved", seed);
+  ASSERT_EQ(r.attempts.size(), 3u);
+  for (const AttemptReport& a : r.attempts) EXPECT_EQ(a.status, AttemptStatus::kPlaced) << a.object;
+  EXPECT_EQ(r.attempts.back().object, 1);  // after the others
+  EXPECT_EQ(r.attempts.back().retries, 1);
+  for (size_t k = 0; k < r.attempts.size(); ++k) EXPECT_EQ(r.attempts[k].order, int(k));
+  ASSERT_EQ(r.order.size(), 4u);  // object 1 tried twice
+  EXPECT_EQ(std::count(r.order.begin(), r.order.end(), 1), 2);
+  for (int i = 0; i < 3; ++i) EXPECT_LT(f.world.PositionError(i, i), 1e-6) << i;
+}
+
 // improved: the hand's status after the lift says the part fell out; the task looks for it where
 // it was and tries again (max_pick_retries); without retries the attempt is a lost grasp at the
 // lift, and paper (no check_hold) carries the empty hand on and "places" nothing.

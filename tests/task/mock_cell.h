@@ -388,11 +388,13 @@ class MockMotion : public Motion {
   std::vector<double> free_ends;
   // Straight descents that end below this y (in the box area) collide with any placed part.
   std::optional<double> placed_block_lines_below_y;
+  std::function<bool(const Pose&)> line_blocked;  // lines ending where it says so fail
   MotionPlan PlanLine(const robot::JointVector& q, const Pose& X_WF) override {
     ++line_calls;
     const size_t from = static_cast<size_t>(q[0]);
     const bool down = from < reg_.X_WF.size() &&
                       X_WF.translation().z() < reg_.X_WF[from].translation().z() - 1e-6;
+    if (line_blocked && line_blocked(X_WF)) return {PlanOutcome::kNoPath, {}, "scripted block"};
     if (placed_block_lines_below_y && down &&
         X_WF.translation().y() < *placed_block_lines_below_y)
       for (const std::string& n : current_obstacles)
