@@ -8,7 +8,8 @@
 # tool space, the descent past placed parts where no height clears them, the fingers holding
 # once all three stopped; session 7: the part lowered into its pocket before the release, the
 # outlines' fit in the global matching; session 8: the raised grasp where the release would be
-# raised, the final grasp's expected drift) are in the comments.
+# raised, the final grasp's expected drift, a blocked pick tried again after the others) are in the
+# comments.
 # min_overall_at_end (optional) is the floor of summary.json's overall_at_end: the parts still in
 # their pockets at the end of each iteration (a part a later attempt knocked out counts in
 # overall, not here); see
@@ -29,8 +30,8 @@ cases:
     iterations: 6               # 3 were too few: the same seed gave 14/20 to 19/21 with changes
     seed: 2016                  #   that the 50-iteration run rates alike (78.1 % and 78.6 %)
     min_matching: 0.95          # measured 42/42 = 1.00
-    min_overall: 0.75           # measured 39/42 = 0.93 (38/42 in session 7, 34/41 before the insertion; 50 iterations: 322/349 = 0.92)
-    min_overall_at_end: 0.75    # measured 39/42 = 0.93 (50 iterations: 320/349 = 0.92, 2 knocked out)
+    min_overall: 0.75           # measured 39/42 = 0.93 (38/42 in session 7, 34/41 before the insertion; 50 iterations: 323/350 = 0.92)
+    min_overall_at_end: 0.75    # measured 39/42 = 0.93 (50 iterations: 321/350 = 0.92, 2 knocked out)
     max_planner_failures: 3     # measured 0 of 42
   - name: other_parts_improved  # not the paper's parts: the system is object agnostic
     scene: tests/scenes/other_parts.yaml
