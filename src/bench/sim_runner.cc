@@ -293,10 +293,10 @@ class Scorer : public task::TaskObserver {
              (a.message.empty() ? "" : ": " + a.message);
     r.sim_s = a.t_end_s - a.t_start_s;
     r.wall_s = wall_of_attempt ? wall_of_attempt() : 0.0;
-    KITTWIN_LOG(kDebug, "truth: " << r.part_name << " at "
-                                  << world_.TruePartPose(r.part).translation().transpose()
+    const Eigen::Vector3d p_end = world_.TruePartPose(r.part).translation();
+    KITTWIN_LOG(kDebug, "truth: " << r.part_name << " at " << p_end.transpose()
                                   << " at the end of its attempt");
-    if (world_.TruePartPose(r.part).translation().z() > 0.1) {
+    if (p_end.z() > 0.1) {  // off the table and the box: on the hand?
       std::string touching;
       for (int l = 0; l < world_.num_links(); ++l)
         if (world_.LinkTouches(l, r.part, 0.002)) touching += " " + world_.link_name(l);

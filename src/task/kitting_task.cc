@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
+#include <utility>
 
 #include "common/error.h"
 #include "common/log.h"
@@ -210,7 +212,7 @@ double KittingTask::PredictReleaseRaise(const Eigen::Vector2d& xy, double yaw, d
   for (; raise <= max + 1e-9; raise += 0.002) {
     if (motion_.IsFree(FlangeForTool({xy.x(), xy.y(), z + raise}, yaw, cell_.X_FT))) break;
   }
-  motion_.SetFingerPosition(opening_);
+  motion_.SetFingerPosition(hand_position_);  // where the last Open() left the fingers
   SetObstacles(obstacle_skip_, obstacle_extra_);
   return raise;
 }
@@ -849,16 +851,14 @@ TaskReport KittingTask::Run(Rng& rng, TaskObserver* observer) {
   for (size_t i = order.size(); i > 1; --i) {
     std::swap(order[i - 1], order[order_rng.UniformInt(0, static_cast<int64_t>(i) - 1)]);
   }
-  std::vector<AttemptReport> deferred(order.size());  // defer_blocked_picks: the first try
-  std::vector<bool> was_deferred(order.size(), false);
+  // defer_blocked_picks: the plans of an object's first try, once it was put off
+  std::vector<std::optional<std::pair<int, int>>> deferred(order.size());
   for (size_t k = 0; k < order.size(); ++k) {
     AttemptReport a;
     a.order = static_cast<int>(report_.attempts.size());
     a.object = order[k];
-    if (was_deferred[a.object]) {
-      const AttemptReport& first = deferred[a.object];
-      a.plans = first.plans;
-      a.replans = first.replans;
+    if (deferred[a.object]) {
+      std::tie(a.plans, a.replans) = *deferred[a.object];
       a.retries = 1;
     }
     a.object_centroid_W = report_.objects[a.object].centroid_W;
@@ -883,11 +883,10 @@ TaskReport KittingTask::Run(Rng& rng, TaskObserver* observer) {
     // No plan reached the part before the hand touched it (a neighbour on the table stands where
     // every grasp's fingers would be): try it again after the others, which may have cleared it.
     if (p_.defer_blocked_picks && a.status == AttemptStatus::kPlanner && a.grasps == 0 &&
-        !was_deferred[a.object] && k + 1 < order.size()) {
+        !deferred[a.object] && k + 1 < order.size()) {
       KITTWIN_LOG(kInfo, "object " << a.object << ": " << a.stage << " failed (" << a.message
                                    << "); trying it again after the others");
-      was_deferred[a.object] = true;
-      deferred[a.object] = a;
+      deferred[a.object] = std::pair{a.plans, a.replans};
       order.push_back(a.object);
       continue;
     }

@@ -18,10 +18,10 @@ struct StrategyParams {
   bool robust_icp = false;             // ICP with a sweep of starts instead of none
   bool regrasp_until_settled = false;  // grasp again until the measured shift < threshold
   double regrasp_threshold_m = 0.0015;
-  int max_grasps = 2;
+  int max_grasps = 2;               // grasps before the final one counts (paper: exactly 2)
   // A part the last measuring grasp still moved (more than the threshold) is expected to move
   // on by this fraction of that move, and turn by as much, in the final grasp (0: off).
-  double grasp_drift_fraction = 0.0;               // grasps before the final one counts (paper: exactly 2)
+  double grasp_drift_fraction = 0.0;
   bool check_trajectories = false;  // re-check every plan, re-plan with new seeds on failure
   int max_replans = 0;
   bool closed_loop_place = false;  // look at the placed part and correct it

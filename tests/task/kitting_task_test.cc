@@ -316,7 +316,9 @@ TEST(KittingTask, APickBlockedByItsNeighboursIsTriedAgainAfterThem) {
   for (const AttemptReport& a : r_off.attempts) {
     EXPECT_EQ(a.status, a.object == 1 ? AttemptStatus::kPlanner : AttemptStatus::kPlaced)
         << a.object;
-    if (a.object == 1) EXPECT_EQ(a.stage, "descend_object");
+    if (a.object == 1) {
+      EXPECT_EQ(a.stage, "descend_object");
+    }
   }
 
   Fixture f;

@@ -210,7 +210,7 @@ TEST(MatcherTest, TheFitTermSeparatesSmallDetailedPartsOfTheSameArea) {
     for (const auto& m : without.matches) ok_hu = ok_hu && m.hole == m.object + 10;
     right_fit += ok;
     right_hu += ok_hu;
-    double fit[2][2];
+    double fit[2][2] = {{NAN, NAN}, {NAN, NAN}};  // a pair not computed fails below
     for (const auto& pc : with.pairs) {
       EXPECT_GE(pc.fit_rms_m, 0.0);  // computed for every feasible pair in global mode
       fit[pc.object][pc.hole - 10] = pc.fit_rms_m;
