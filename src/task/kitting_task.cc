@@ -844,12 +844,24 @@ TaskReport KittingTask::Run(Rng& rng, TaskObserver* observer) {
   in_box_.clear();
   if (observer_) observer_->OnEvent(TaskEvent::kOverviewsDone, setup);
 
-  // Every object in a random order.
+  // Every object in a random order (improved: then sorted, place_lowest_first).
   std::vector<int> order(report_.objects.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
   Rng order_rng = rng.Derive("order");
   for (size_t i = order.size(); i > 1; --i) {
     std::swap(order[i - 1], order[order_rng.UniformInt(0, static_cast<int64_t>(i) - 1)]);
+  }
+  // place_lowest_first: the parts that will stand out of the plate the least are placed first
+  // (the perceived height less the matched pocket's depth), so that the fingers of a release
+  // meet fewer tall neighbours.
+  if (p_.place_lowest_first) {
+    auto proud = [&](int obj) {
+      const Blob& b = report_.objects[obj];
+      const int h = report_.matches[obj];
+      return b.step_m - (h >= 0 ? std::abs(report_.holes[h].step_m) : 0.0);
+    };
+    std::stable_sort(order.begin(), order.end(),
+                     [&](int x, int y) { return proud(x) < proud(y); });
   }
   // defer_blocked_picks: the plans of an object's first try, once it was put off
   std::vector<std::optional<std::pair<int, int>>> deferred(order.size());

@@ -63,6 +63,7 @@ StrategyParams StrategyParams::Build(const std::string& strategy, const ParamSet
     s.release_past_placed = true;
     s.insert_depth_m = 0.005;
     s.max_grasp_raise_m = 0.012;
+    s.place_lowest_first = true;
     s.check_hold = true;
     s.max_relooks = 2;
     s.max_pick_retries = 2;
@@ -103,6 +104,7 @@ StrategyParams StrategyParams::Build(const std::string& strategy, const ParamSet
   s.insert_depth_m = p.Double("insert_depth_m", s.insert_depth_m, 0.0, 0.05);
   s.max_grasp_raise_m = p.Double("max_grasp_raise_m", s.max_grasp_raise_m, 0.0, 0.05);
   s.raised_grasp_hold_m = p.Double("raised_grasp_hold_m", s.raised_grasp_hold_m, 0.0, 0.1);
+  s.place_lowest_first = p.Bool("place_lowest_first", s.place_lowest_first);
   s.check_hold = p.Bool("check_hold", s.check_hold);
   s.max_relooks = p.Int("max_relooks", s.max_relooks, 0, 2);
   s.max_pick_retries = p.Int("max_pick_retries", s.max_pick_retries, 0, 10);

@@ -37,6 +37,9 @@ struct StrategyParams {
   // the fingertips less than raised_grasp_hold_m under its top: the release then stays low.
   double max_grasp_raise_m = 0.0;
   double raised_grasp_hold_m = 0.015;
+  // The parts in the order of how far they will stand out of the plate (perceived height less
+  // the matched pocket's depth), lowest first, instead of the random order.
+  bool place_lowest_first = false;
   // After the descent over the pocket, lower the part this far below the plate top before
   // letting go (the fingers checked against the placed parts only; less where they would meet
   // one): the pocket's walls then hold it while the fingers open. At most

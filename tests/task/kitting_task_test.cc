@@ -291,6 +291,29 @@ TEST(KittingTask, APartWhoseReleaseWouldBeRaisedIsGraspedHigher) {
   for (const auto& [obj, below] : off.world.last_grasp_below_tool) EXPECT_NEAR(below, 0.008, 1e-9);
 }
 
+// improved: the parts are placed in the order of how far they will stand out of the plate
+// (perceived height less the matched pocket's depth), lowest first; paper keeps the random one.
+TEST(KittingTask, ThePartsThatWillStandLowestArePlacedFirst) {
+  auto heights = [](Fixture& f) {
+    const double h[3] = {0.04, 0.02, 0.03};
+    for (int i = 0; i < 3; ++i) f.world.objects[i].height = h[i];
+  };
+  Fixture f;
+  heights(f);
+  const TaskReport r = f.Run("improved");
+  EXPECT_EQ(r.order, (std::vector<int>{1, 2, 0}));
+  for (int i = 0; i < 3; ++i) EXPECT_LT(f.world.PositionError(i, i), 1e-6) << i;
+  for (uint64_t seed : {1, 2, 3, 4}) {
+    Fixture g;
+    heights(g);
+    ParamSet p;
+    p.Set("place_lowest_first", "false");
+    Fixture h;
+    heights(h);
+    EXPECT_EQ(g.Run("improved", seed, p).order, h.Run("paper", seed).order) << seed;
+  }
+}
+
 // improved: a part whose grasp descent no plan reaches while another part lies on the table
 // (its neighbours stand where the fingers would be) is tried again after the others
 // (defer_blocked_picks), and placed; without that it is a planner failure.
