@@ -1,8 +1,13 @@
 #include "bench/results_files.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <regex>
 #include <sstream>
+#include <tuple>
+#include <vector>
 
 #include "bench/svg_plot.h"
 #include "common/file_io.h"
@@ -42,6 +47,39 @@ struct PaperPart {
 };
 constexpr PaperPart kPaperParts[7] = {{1, 0, 5}, {9, 0, 8}, {0, 0, 0}, {0, 2, 5},
                                       {5, 0, 4}, {0, 2, 6}, {1, 5, 13}};
+
+// A failed attempt's note without what differs between attempts of the same kind: "planner at
+// descend_object: collision at step 5/9 (44% of the line) [object_2 x gripper]" becomes
+// ("planner at descend_object", "[object_k x gripper]").
+std::pair<std::string, std::string> FailureKind(const std::string& note) {
+  const std::string where = note.substr(0, note.find(':'));
+  static const std::regex pair_re(R"(\[[^\]]* x [^\]]*\])");
+  static const std::regex index_re(R"(_[0-9]+)");
+  std::string pairs;
+  for (auto it = std::sregex_iterator(note.begin(), note.end(), pair_re);
+       it != std::sregex_iterator(); ++it) {
+    const std::string p = std::regex_replace(it->str(), index_re, "_k");
+    if (pairs.find(p) != std::string::npos) continue;
+    if (!pairs.empty()) pairs += ' ';
+    pairs += p;
+  }
+  return {where, pairs};
+}
+
+// What a planner's collision pair means, in the cell's words.
+std::string PairMeaning(const std::string& pairs) {
+  std::string out;
+  auto add = [&](const char* key, const char* meaning) {
+    if (pairs.find(key) == std::string::npos) return;
+    if (!out.empty()) out += "; ";
+    out += meaning;
+  };
+  add("[object_k x gripper]", "the hand meets a part on the table");
+  add("[placed_k x gripper]", "the hand meets a part placed in the box");
+  add("[box x gripper]", "the hand meets the box");
+  add("[held x", "the held part meets the cell");
+  return out;
+}
 
 }  // namespace
 
@@ -143,6 +181,35 @@ std::string ReportMarkdown(const RunInfo& info, const RunLog& log, const ojson& 
        "(wrong hole), grasp_lost (the part is not in the box), angle (the part would not fit the "
        "pocket at its final yaw even centred), position (it would, but a corner is out), "
        "other.\n\n";
+
+  // Where they happened: the failed attempts grouped by cause, the task's stage and what the
+  // planner met (from each attempt's note).
+  std::map<std::tuple<std::string, std::string, std::string>, int> kinds;
+  for (const AttemptRecord& a : log.attempts) {
+    if (a.cause == FailureCause::kNone) continue;
+    const auto [where, pairs] = FailureKind(a.note);
+    ++kinds[{ToString(a.cause), where, pairs}];
+  }
+  if (!kinds.empty()) {
+    std::vector<std::pair<int, std::tuple<std::string, std::string, std::string>>> rows;
+    for (const auto& [k, n] : kinds) rows.push_back({n, k});
+    std::stable_sort(rows.begin(), rows.end(),
+                     [](const auto& x, const auto& y) { return x.first > y.first; });
+    s << "## Where the failures happened\n\n"
+      << "| cause | the task's status at its stage | what the planner met | attempts |\n"
+         "|---|---|---|---|\n";
+    for (const auto& [n, k] : rows) {
+      const auto& [cause, where, pairs] = k;
+      const std::string meaning = PairMeaning(pairs);
+      s << "| " << cause << " | " << where << " | "
+        << (pairs.empty() ? std::string("-") : pairs) << (meaning.empty() ? "" : " (")
+        << meaning << (meaning.empty() ? "" : ")") << " | "
+        << n << " |\n";
+    }
+    s << "\n\"placed at done\" is an attempt the task itself counted as placed (its own checks "
+         "passed); the scorer's truth says otherwise. Each attempt's whole note is in "
+         "attempts.jsonl and attempts.csv.\n\n";
+  }
 
   // Per part.
   s << "## Per part (planner failures left out)\n\n"

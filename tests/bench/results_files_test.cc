@@ -60,6 +60,31 @@ TEST(ResultsFiles, ReportHasThePapersTablesBesideTheTwins) {
   EXPECT_NE(md.find("plots/per_part_success.svg"), std::string::npos);
 }
 
+// The failed attempts grouped by cause, the task's stage and what the planner met, most first,
+// with the collision pairs' indices left out and named in the cell's words.
+TEST(ResultsFiles, ReportSaysWhereTheFailuresHappened) {
+  RunLog log = Log();
+  log.attempts[6].note = "placed at done";
+  for (int k = 0; k < 2; ++k) {
+    AttemptRecord a = log.attempts[0];
+    a.cause = FailureCause::kPlanner;
+    a.note = "planner at descend_object: collision at step " + std::to_string(5 + k) +
+             "/9 (55% of the line) [object_" + std::to_string(2 + k) + " x gripper]";
+    log.attempts.push_back(a);
+  }
+  const auto sm = Summarize(Info(), log);
+  const std::string md = ReportMarkdown(Info(), log, sm);
+  const size_t planner = md.find(
+      "| planner | planner at descend_object | [object_k x gripper] (the hand meets a part on the "
+      "table) | 2 |");
+  const size_t position = md.find("| position | placed at done | - | 1 |");
+  ASSERT_NE(planner, std::string::npos) << md;
+  ASSERT_NE(position, std::string::npos);
+  EXPECT_LT(planner, position);  // most first
+  EXPECT_NE(md.find("| mismatch |  | - | 1 |"), std::string::npos);  // no note: no stage
+  EXPECT_GT(md.find("## Where the failures happened"), md.find("## Failure causes"));
+}
+
 TEST(ResultsFiles, CsvHasAHeaderAndQuotesFields) {
   const std::string csv = AttemptsCsv(Log());
   int lines = 0;
