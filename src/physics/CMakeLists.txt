@@ -1,6 +1,6 @@
 # kittwin_physics: the Bullet world of the cell (double precision Bullet, docs/architecture.md).
 if(TARGET kittwin_scene AND TARGET kittwin_robot)
   kittwin_add_library(kittwin_physics
-    SOURCES contact_filter.cc prism_shapes.cc world.cc
+    SOURCES contact_normals.cc prism_shapes.cc world.cc
     DEPS kittwin_scene kittwin_robot PkgConfig::BULLET)
 endif()

@@ -15,14 +15,13 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <map>
 
 #include "common/error.h"
 #include "geometry/mesh_builders.h"
 #include "geometry/mesh_io.h"
 #include "geometry/polygon_ops.h"
-#include "physics/contact_filter.h"
+#include "physics/contact_normals.h"
 #include "physics/prism_shapes.h"
 
 namespace kittwin::physics {
@@ -144,17 +143,14 @@ class ContactIslandManager : public btSimulationIslandManager {
 
 class CellDynamicsWorld : public btMultiBodyDynamicsWorld {
  public:
-  /// After each narrow phase: the robot-link contact points whose normal is reversed are
-  /// removed (contact_filter.h; WorldOptions::contact_normal_check).
-  bool contact_normal_check = true;
-  std::function<bool(const btCollisionObject*)> is_robot;
-
+  /// Before each narrow phase the persisting contact normals turn with their body
+  /// (contact_normals.h; WorldOptions::contact_normals_follow_bodies).
+  bool normals_follow_bodies = true;
   void performDiscreteCollisionDetection() override {
+    if (normals_follow_bodies) turner_.Turn(*this);
     btMultiBodyDynamicsWorld::performDiscreteCollisionDetection();
-    if (contact_normal_check && is_robot)
-      reversed_normals += RemoveReversedNormals(*getDispatcher(), is_robot);
+    if (normals_follow_bodies) turner_.Remember(*this);
   }
-  int64_t reversed_normals = 0;
 
   CellDynamicsWorld(btDispatcher* d, btBroadphaseInterface* b, btMultiBodyConstraintSolver* s,
                     btCollisionConfiguration* c, bool contact_islands)
@@ -168,6 +164,9 @@ class CellDynamicsWorld : public btMultiBodyDynamicsWorld {
     m_islandManager = new (mem) ContactIslandManager();
     m_ownsIslandManager = true;
   }
+
+ private:
+  ContactNormalTurner turner_;
 };
 
 constexpr int kTagTable = -2;
@@ -192,7 +191,8 @@ WorldOptions WorldOptions::FromParams(const ParamSet& p) {
   o.friction_anchors = p.Bool("friction_anchors", o.friction_anchors);
   o.allow_sleep = p.Bool("allow_sleep", o.allow_sleep);
   o.contact_islands = p.Bool("contact_islands", o.contact_islands);
-  o.contact_normal_check = p.Bool("contact_normal_check", o.contact_normal_check);
+  o.contact_normals_follow_bodies =
+      p.Bool("contact_normals_follow_bodies", o.contact_normals_follow_bodies);
   o.joint_limits = p.Bool("joint_limits", o.joint_limits);
   o.box_hull_fillers = p.Bool("box_hull_fillers", o.box_hull_fillers);
   o.residual_threshold = p.Double("residual_threshold", o.residual_threshold, 0.0, 1.0);
@@ -558,10 +558,7 @@ World::World(const scene::Scene& scene, const scene::Layout& layout, const robot
   {
     auto cell_world = std::make_unique<CellDynamicsWorld>(&I.dispatcher, &I.broadphase, &I.solver,
                                                           &I.config, options.contact_islands);
-    cell_world->contact_normal_check = options.contact_normal_check;
-    cell_world->is_robot = [](const btCollisionObject* o) {
-      return btMultiBodyLinkCollider::upcast(o) != nullptr;
-    };
+    cell_world->normals_follow_bodies = options.contact_normals_follow_bodies;
     I.world = std::move(cell_world);
   }
   btMultiBodyDynamicsWorld& w = *I.world;
@@ -658,10 +655,6 @@ void World::StepFor(double duration_s) {
 double World::time_s() const { return impl_->steps * impl_->options.step_s; }
 int64_t World::step_count() const { return impl_->steps; }
 const WorldOptions& World::options() const { return impl_->options; }
-
-int64_t World::reversed_contact_normals() const {
-  return static_cast<const CellDynamicsWorld&>(*impl_->world).reversed_normals;
-}
 
 int World::num_parts() const { return static_cast<int>(impl_->parts.size()); }
 bool World::has_part(int i) const {

@@ -47,10 +47,10 @@ struct WorldOptions {
   /// physics.contact_islands: simulation islands joined by contact points only (Bullet joins
   /// every AABB overlap, which kept resting parts near the arm awake); false = Bullet's islands.
   bool contact_islands = true;
-  /// physics.contact_normal_check: robot-link contact points whose normal points the long way
-  /// through the two convex pieces (a GJK/EPA degeneracy that the manifold then keeps) are
-  /// removed after each narrow phase; such a point pulls a part toward the finger (world.cc).
-  bool contact_normal_check = true;
+  /// physics.contact_normals_follow_bodies: the persisting contact points' normals turned with
+  /// the body they lie on each step (Bullet keeps them fixed in W, and friction anchors keep
+  /// the points: a part turned in the hand kept the grasp's pad normals; contact_normals.h).
+  bool contact_normals_follow_bodies = true;
   /// physics.box_hull_fillers: under each shallower pocket one convex filler prism instead of
   /// the scene's partition of it (parts sank 1.5 mm into those slivers).
   bool box_hull_fillers = true;
@@ -83,8 +83,6 @@ class World {
   double time_s() const;
   int64_t step_count() const;
   const WorldOptions& options() const;
-  /// How many robot-link contact points contact_normal_check has removed so far.
-  int64_t reversed_contact_normals() const;
 
   // ---- Truth: simulator and scoring only ----------------------------------------------------
   int num_parts() const;                             // scene.parts.size()

@@ -41,7 +41,7 @@ enum class AttemptStatus {
 const char* ToString(AttemptStatus status);
 
 struct AttemptReport {
-  int order = 0;    // position in the random order
+  int order = 0;    // position in the order (random; improved: lowest first, place_lowest_first)
   int object = -1;  // index into TaskReport::objects (the overview)
   Eigen::Vector2d object_centroid_W = Eigen::Vector2d::Zero();  // overview measurement
   int hole = -1;  // index into TaskReport::holes, -1 none
@@ -94,7 +94,8 @@ class KittingTask {
   KittingTask(const CellDescription& cell, const StrategyParams& params, TaskHardware hw,
               Perception& perception, Motion& motion);
 
-  /// The whole strategy once: overviews, matching, every object in a random order from `rng`.
+  /// The whole strategy once: overviews, matching, every object in a random order from `rng`
+  /// (with place_lowest_first sorted by how far it will stand out of the plate).
   TaskReport Run(Rng& rng, TaskObserver* observer = nullptr);
 
  private:

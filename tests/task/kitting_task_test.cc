@@ -293,25 +293,36 @@ TEST(KittingTask, APartWhoseReleaseWouldBeRaisedIsGraspedHigher) {
 
 // improved: the parts are placed in the order of how far they will stand out of the plate
 // (perceived height less the matched pocket's depth), lowest first; paper keeps the random one.
+// Object 0 is the tallest but its pocket the deepest: it stands out least.
 TEST(KittingTask, ThePartsThatWillStandLowestArePlacedFirst) {
   auto heights = [](Fixture& f) {
-    const double h[3] = {0.04, 0.02, 0.03};
-    for (int i = 0; i < 3; ++i) f.world.objects[i].height = h[i];
+    const double h[3] = {0.04, 0.02, 0.03}, depth[3] = {0.035, 0.01, 0.015};
+    for (int i = 0; i < 3; ++i) {
+      f.world.objects[i].height = h[i];
+      f.world.pockets[i].depth = depth[i];  // stands out 5, 10 and 15 mm
+    }
   };
   Fixture f;
   heights(f);
   const TaskReport r = f.Run("improved");
-  EXPECT_EQ(r.order, (std::vector<int>{1, 2, 0}));
+  EXPECT_EQ(r.order, (std::vector<int>{0, 1, 2}));
   for (int i = 0; i < 3; ++i) EXPECT_LT(f.world.PositionError(i, i), 1e-6) << i;
+  // By height alone it would be 1, 2, 0. Without the key the order is the random one.
+  bool random_differs = false;
   for (uint64_t seed : {1, 2, 3, 4}) {
     Fixture g;
     heights(g);
+    EXPECT_EQ(g.Run("improved", seed).order, (std::vector<int>{0, 1, 2})) << seed;
     ParamSet p;
     p.Set("place_lowest_first", "false");
-    Fixture h;
+    Fixture h, paper;
     heights(h);
-    EXPECT_EQ(g.Run("improved", seed, p).order, h.Run("paper", seed).order) << seed;
+    heights(paper);
+    const std::vector<int> random = paper.Run("paper", seed).order;
+    EXPECT_EQ(h.Run("improved", seed, p).order, random) << seed;
+    random_differs |= random != std::vector<int>{0, 1, 2};
   }
+  EXPECT_TRUE(random_differs);
 }
 
 // improved: a part whose grasp descent no plan reaches while another part lies on the table

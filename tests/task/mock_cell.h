@@ -43,12 +43,14 @@ struct FakeWorld {
     double yaw = 0;
     Eigen::Vector2d size{0.0645, 0.0345};
     int part = -1;
+    double depth = -1;  // < 0: pocket_depth
   };
   std::vector<Obj> objects;
   std::vector<Pocket> pockets;
   double table_z = 0;
   double box_top_z = 0.03;
   double pocket_depth = 0.015;
+  double DepthOf(const Pocket& p) const { return p.depth >= 0 ? p.depth : pocket_depth; }
   // Scripted disturbances: world-frame shift of object i at its n-th closing (1-based).
   std::map<std::pair<int, int>, Eigen::Vector2d> slip_at_closing;
   std::map<std::pair<int, int>, double> turn_at_closing;  // ... and its turn (rad)
@@ -146,7 +148,7 @@ struct FakeWorld {
       for (const Pocket& p : pockets) {
         if ((p.xy - o.xy).norm() < 0.03) {
           o.z = ((p.xy - o.xy).norm() < 0.002 && std::abs(WrapHalfPi(p.yaw - o.yaw)) < 0.03)
-                    ? box_top_z - pocket_depth
+                    ? box_top_z - DepthOf(p)
                     : box_top_z;
         }
       }
@@ -322,7 +324,7 @@ class MockPerception : public Perception {
       b.centroid_W = p.xy;
       b.area_m2 = p.size.x() * p.size.y();
       b.top_z_W = w_.box_top_z;
-      b.step_m = -w_.pocket_depth;
+      b.step_m = -w_.DepthOf(p);
       b.id = ids++;
       yaw_[b.id] = p.yaw;
       out.push_back(b);
