@@ -212,7 +212,10 @@ robot::JointTrajectory JointMove(const robot::JointVector& q0, const robot::Join
 }
 
 // The part lies at yaw (rad) on the table; the grasp is across its principal axis, from above.
-GraspResult GraspAndCarry(const scene::Scene& s, int i, double yaw = 0.4) {
+// wrist_turn_deg != 0: after the carry the wrist (joint 6) turns in place by this much, as the
+// task turns a part onto its hole (else KITTWIN_WRIST_TURN_DEG, a diagnostic that prints more).
+GraspResult GraspAndCarry(const scene::Scene& s, int i, double yaw = 0.4,
+                          double wrist_turn_deg = 0.0) {
   GraspResult r;
   const Eigen::Vector2d p_xy(0.65, -0.25);
   Rig rig(s, PartAt(s, i, p_xy.x(), p_xy.y(), yaw), {i});
@@ -275,7 +278,9 @@ GraspResult GraspAndCarry(const scene::Scene& s, int i, double yaw = 0.4) {
   X_carry.translation() += 0.5 * Eigen::Vector3d(-std::sin(0.0), 1.0, 0.0);
   if (!rig.MoveTo(X_carry, 1.0, kCarryAccel).ok()) return r;
   rig.cell->clock().Sleep(0.5);
-  if (const char* turn = getenv("KITTWIN_WRIST_TURN_DEG")) {
+  const char* turn_env = getenv("KITTWIN_WRIST_TURN_DEG");
+  if (const double turn = wrist_turn_deg != 0 ? wrist_turn_deg : turn_env ? atof(turn_env) : 0.0;
+      turn != 0) {
     // KITTWIN_WRIST_TURN_DEG (diagnostic): after the carry, turn the wrist (joint 6) in place as
     // the task does before a place, with a trapezoidal profile (KITTWIN_WRIST_V rad/s,
     // KITTWIN_WRIST_A rad/s^2; URScript movej's 1.05 and 1.4 by default), and print the slip.
@@ -289,7 +294,7 @@ GraspResult GraspAndCarry(const scene::Scene& s, int i, double yaw = 0.4) {
     };
     std::printf("  fingers before the turn: %s\n", fingers().c_str());
     robot::JointVector q1 = q0;
-    q1[5] += atof(turn) * M_PI / 180;
+    q1[5] += turn * M_PI / 180;
     const robot::JointTrajectory tr = JointMove(q0, q1, vmax, amax);
     if (!rig.cell->arm().Execute(tr).ok()) return r;
     std::printf("  fingers after the turn:  %s\n", fingers().c_str());
@@ -307,6 +312,18 @@ GraspResult GraspAndCarry(const scene::Scene& s, int i, double yaw = 0.4) {
   r.drop_z = w.TruePartPose(i).translation().z() - s.table_top_z();
   r.ok = true;
   return r;
+}
+
+// A part held while the wrist turns it 120 degrees onto its hole stays where the grasp holds it.
+// Bullet keeps a persistent contact's normal in W, and friction anchors keep the grasp's points:
+// without the normals turned with the hand (physics.contact_normals_follow_bodies) the small
+// sprocket No.2 turned 4.1 degrees and moved 1.1 mm in the hand; with them 0.1 degrees.
+TEST(SimGripper, APartTheWristTurnsStaysPutInTheHand) {
+  const scene::Scene& s = S();
+  const GraspResult r = GraspAndCarry(s, 1, 0.4, -120.0);
+  ASSERT_TRUE(r.ok);
+  EXPECT_LT(r.carry_deg, 1.0);
+  EXPECT_LT(r.carry_mm, 0.5);
 }
 
 TEST(SimGripper, ReportsContactWhenClosingOnAPart) {
