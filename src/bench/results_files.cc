@@ -77,7 +77,7 @@ std::string PairMeaning(const std::string& pairs) {
   add("[object_k x gripper]", "the hand meets a part on the table");
   add("[placed_k x gripper]", "the hand meets a part placed in the box");
   add("[box x gripper]", "the hand meets the box");
-  add("[held x", "the held part meets the cell");
+  add("held", "the held part meets the cell");  // on either side of the pair
   return out;
 }
 

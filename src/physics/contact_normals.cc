@@ -22,6 +22,9 @@ int64_t ContactNormalTurner::Turn(btCollisionWorld& world) const {
     if (pm->getNumContacts() == 0) continue;
     const btCollisionObject* a = pm->getBody0();
     const btCollisionObject* b = pm->getBody1();
+    // A static body never turns, and a sleeping pair has not moved: neither turned as one.
+    if (a->isStaticOrKinematicObject() || b->isStaticOrKinematicObject()) continue;
+    if (!a->isActive() && !b->isActive()) continue;
     const int ia = a->getWorldArrayIndex(), ib = b->getWorldArrayIndex();
     const int n = static_cast<int>(rotations_.size());
     if (ia < 0 || ib < 0 || ia >= n || ib >= n) continue;

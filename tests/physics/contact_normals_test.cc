@@ -21,6 +21,9 @@ struct TwoBodies {
   TwoBodies() {
     a.setCollisionShape(&box);
     b.setCollisionShape(&box);
+    // Moving bodies (a part and a finger), not btCollisionObject's default static ones.
+    for (btCollisionObject* o : {&a, &b})
+      o->setCollisionFlags(o->getCollisionFlags() & ~btCollisionObject::CF_STATIC_OBJECT);
     a.setWorldTransform(btTransform(btQuaternion::getIdentity(), btVector3(0.02, 0, 0)));
     b.setWorldTransform(btTransform::getIdentity());
     world.addCollisionObject(&a);
