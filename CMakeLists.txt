@@ -48,12 +48,17 @@ target_include_directories(kittwin_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIR})
 target_link_libraries(kittwin_ompl INTERFACE ${OMPL_LIBRARY} Boost::serialization Boost::filesystem
                       Boost::system Eigen3::Eigen)
 
-# kittwin_add_library(NAME SOURCES ... DEPS ...): one library per src/ folder.
+# kittwin_add_library(NAME SOURCES ... DEPS ... [PRIVATE_DEPS ...]): one library per src/ folder.
+# DEPS are part of the library's interface (its headers include them); PRIVATE_DEPS are used by its
+# sources only, so their include paths do not reach the library's users.
 function(kittwin_add_library name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(${name} STATIC ${ARG_SOURCES})
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(${name} PUBLIC ${ARG_DEPS})
+  if(ARG_PRIVATE_DEPS)
+    target_link_libraries(${name} PRIVATE ${ARG_PRIVATE_DEPS})
+  endif()
 endfunction()
 
 add_subdirectory(src/common)
@@ -65,6 +70,9 @@ add_subdirectory(src/render)
 add_subdirectory(src/vision)
 add_subdirectory(src/planning)
 add_subdirectory(src/hw)
+add_subdirectory(src/sim)
+add_subdirectory(src/real)
+add_subdirectory(src/replay)
 add_subdirectory(src/task)
 add_subdirectory(src/bench)
 add_subdirectory(src/app)

@@ -8,14 +8,14 @@
 #include <chrono>
 #include <thread>
 
-#include "hw/real/robotiq_gripper.h"
-#include "hw/real/rtde_client.h"
-#include "hw/real/tcp_socket.h"
-#include "hw/real/ur_control_script.h"
+#include "real/robotiq_gripper.h"
+#include "real/rtde_client.h"
+#include "real/tcp_socket.h"
+#include "real/ur_control_script.h"
 #include "robotiq_gripper_peer.h"
 #include "ur_controller_peer.h"
 
-namespace kittwin::hw::real {
+namespace kittwin::real {
 namespace {
 
 void RtdeCommandToAck(benchmark::State& state) {
@@ -95,4 +95,4 @@ void ModbusCommandWrite(benchmark::State& state) {
 BENCHMARK(ModbusCommandWrite)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
-}  // namespace kittwin::hw::real
+}  // namespace kittwin::real

@@ -6,16 +6,16 @@
 #include <chrono>
 #include <filesystem>
 
-#include "../tests/hw/sim_test_util.h"
+#include "../tests/sim/sim_test_util.h"
 #include "../tests/physics/physics_test_util.h"
-#include "hw/sim/sim_cell.h"
+#include "sim/sim_cell.h"
 #include "geometry/polygon_ops.h"
 #include "scene/layout.h"
 
 namespace kittwin {
 namespace {
 
-using hw::sim::testing::DownTool;
+using sim::testing::DownTool;
 
 const scene::Scene& Scene() {
   static const scene::Scene s = physics::testing::TestScene();
@@ -29,22 +29,22 @@ scene::Layout BenchLayout() {
   return scene::SampleLayout(s, rng);
 }
 
-std::unique_ptr<hw::sim::SimCell> MakeCell(bool all_parts) {
+std::unique_ptr<sim::SimCell> MakeCell(bool all_parts) {
   const scene::Scene& s = Scene();
   physics::WorldOptions o = physics::WorldOptions::FromParams(s.physics);
   if (!all_parts) o.only_parts = {0};
-  return std::make_unique<hw::sim::SimCell>(s, BenchLayout(), hw::sim::testing::ArmModel(),
-                                            hw::sim::testing::GripperModel(), o);
+  return std::make_unique<sim::SimCell>(s, BenchLayout(), sim::testing::ArmModel(),
+                                            sim::testing::GripperModel(), o);
 }
 
 struct Grasp {
-  std::unique_ptr<hw::sim::SimCell> cell;
+  std::unique_ptr<sim::SimCell> cell;
   robot::Ur10Kinematics kin;
   Pose X_FT = robot::ToolPointInFlange();
   Pose X_WR;
   hw::MotionResult MoveTo(const Pose& X1, double v, double a) {
     const robot::JointVector q0 = cell->arm().JointPositions();
-    auto tr = hw::sim::testing::LineTrajectory(kin, X_WR, X_FT, q0,
+    auto tr = sim::testing::LineTrajectory(kin, X_WR, X_FT, q0,
                                                X_WR * kin.ForwardTool(q0, X_FT), X1, v, a);
     if (!tr) return {hw::MotionStatus::kRejected, "IK"};
     return cell->arm().Execute(*tr);
@@ -67,8 +67,8 @@ Grasp GraspPart0(bool all_parts) {
   for (const auto& sol : g.kin.InverseAllTool(g.X_WR.inverse() * X_above, g.X_FT)) {
     bool above = true;
     for (const Pose& X : g.kin.ForwardAll(sol)) above = above && X.translation().z() > 0.1;
-    if (above && (!q || (sol - hw::sim::DefaultHomeConfiguration()).norm() <
-                            (*q - hw::sim::DefaultHomeConfiguration()).norm()))
+    if (above && (!q || (sol - sim::DefaultHomeConfiguration()).norm() <
+                            (*q - sim::DefaultHomeConfiguration()).norm()))
       q = sol;
   }
   g.cell->arm().ResetTo(*q);

@@ -1,6 +1,6 @@
 // The synthetic Carmine's cost per frame on the paper cell at 640x480 (CAMERA): render +
 // read-back, the sensor model alone, and the whole camera (render + sensor model; and through
-// hw::sim::SimCamera, which also gathers the world's visual bodies). Numbers in
+// sim::SimCamera, which also gathers the world's visual bodies). Numbers in
 // docs/performance.md "## Camera". Run: build/benchmarks/render_bench
 #include <benchmark/benchmark.h>
 #include <malloc.h>
@@ -104,7 +104,7 @@ BENCHMARK_CAPTURE(BM_CameraFrame, box_overview, "box_overview")->Unit(benchmark:
 
 void BM_SimCameraCapture(benchmark::State& state, const char* view) {
   const auto& v = View(view);
-  hw::sim::SimCamera cam(*v.placement.world, v.scene.camera, Rng(3));
+  sim::SimCamera cam(*v.placement.world, v.scene.camera, Rng(3));
   for (auto _ : state) {
     DepthFrame f = cam.Capture();
     benchmark::DoNotOptimize(f.depth_mm.data());

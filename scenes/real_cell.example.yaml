@@ -54,7 +54,7 @@ views:
   - {name: parts_overview, eye_m: [0.65, -0.30, 0.75], target_m: [0.65, -0.30, 0.0], image_up: [1, 0, 0]}
   - {name: box_overview, eye_m: [0.65, 0.30, 0.75], target_m: [0.65, 0.30, 0.0], image_up: [1, 0, 0]}
 
-# The real hardware. Flattened to dotted keys (arm.host, ...) and read by hw/real
+# The real hardware. Flattened to dotted keys (arm.host, ...) and read by src/real
 # (ParseRealCellConfig): unknown keys and bad values are errors naming the key (exit code 2).
 hardware:
   arm:

@@ -39,7 +39,7 @@ RunFn SetupBench(CLI::App& app) {
                 cli->out.c_str());
     return rc;
 #else
-    throw RuntimeFailure("kittwin bench: this build has no simulated cell (hw/sim)");
+    throw RuntimeFailure("kittwin bench: this build has no simulated cell (src/sim)");
 #endif
   };
 }

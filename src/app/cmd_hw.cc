@@ -10,11 +10,11 @@
 
 #include "app/command.h"
 #include "common/error.h"
-#include "hw/real/openni_camera.h"
-#include "hw/real/real_config.h"
-#include "hw/real/robotiq_gripper.h"
-#include "hw/real/ur_arm.h"
-#include "hw/real/ur_control_script.h"
+#include "real/openni_camera.h"
+#include "real/real_config.h"
+#include "real/robotiq_gripper.h"
+#include "real/ur_arm.h"
+#include "real/ur_control_script.h"
 #include "scene/scene.h"
 
 namespace kittwin::app {
@@ -28,20 +28,20 @@ struct HwArgs {
 
 int Check(const HwArgs& args) {
   const scene::Scene s = scene::LoadScene(args.scene);
-  const hw::real::RealCellConfig c = hw::real::ParseRealCellConfig(s.hardware);
+  const real::RealCellConfig c = real::ParseRealCellConfig(s.hardware);
   int failures = 0;
   std::printf("cell file %s (backend %s)\n", args.scene.c_str(), s.backend.c_str());
 
-  hw::real::UrArm arm(c.arm);
+  real::UrArm arm(c.arm);
   try {
     arm.Connect();
-    const hw::real::RtdeState r = arm.LatestRtdeState();
+    const real::RtdeState r = arm.LatestRtdeState();
     const hw::ArmState a = arm.GetState();
     std::printf("arm %s: controller %s, robot mode %s, safety mode %s, runtime state %s\n",
                 c.arm.host.c_str(), arm.controller_version().ToString().c_str(),
-                hw::real::UrArm::RobotModeName(r.robot_mode).c_str(),
-                hw::real::UrArm::SafetyModeName(r.safety_mode).c_str(),
-                hw::real::UrArm::RuntimeStateName(r.runtime_state).c_str());
+                real::UrArm::RobotModeName(r.robot_mode).c_str(),
+                real::UrArm::SafetyModeName(r.safety_mode).c_str(),
+                real::UrArm::RuntimeStateName(r.runtime_state).c_str());
     std::printf("  q [rad] = %.4f %.4f %.4f %.4f %.4f %.4f; flange [m] = %.4f %.4f %.4f; %s\n",
                 a.q[0], a.q[1], a.q[2], a.q[3], a.q[4], a.q[5], a.X_BF.translation().x(),
                 a.X_BF.translation().y(), a.X_BF.translation().z(),
@@ -52,7 +52,7 @@ int Check(const HwArgs& args) {
     ++failures;
   }
 
-  hw::real::RobotiqGripper gripper(c.gripper);
+  real::RobotiqGripper gripper(c.gripper);
   try {
     gripper.Connect();
     if (args.activate && !gripper.Activate(5.0)) {
@@ -64,14 +64,14 @@ int Check(const HwArgs& args) {
         "gripper %s:%d unit %d: gACT %d gMOD %d gIMC %d gSTA %d gFLT 0x%02X (%s), "
         "positions %d %d %d\n",
         c.gripper.host.c_str(), c.gripper.port, c.gripper.unit_id, g.gACT, g.gMOD, g.gIMC, g.gSTA,
-        g.gFLT, hw::real::robotiq::FaultText(g.gFLT).c_str(), g.gPO[0], g.gPO[1], g.gPO[2]);
+        g.gFLT, real::robotiq::FaultText(g.gFLT).c_str(), g.gPO[0], g.gPO[1], g.gPO[2]);
   } catch (const RuntimeFailure& e) {
     std::printf("gripper: FAILED: %s\n", e.what());
     ++failures;
   }
 
   if (!args.no_camera) {
-    hw::real::OpenniCamera camera(c.camera);
+    real::OpenniCamera camera(c.camera);
     try {
       camera.Open();
       const DepthFrame f = camera.Capture();
@@ -102,7 +102,7 @@ RunFn Setup(CLI::App& app) {
       app.add_subcommand("control-script", "Print the URScript program uploaded to the UR");
   return [args, check, script] {
     if (script->parsed()) {
-      std::cout << hw::real::ControlScript();
+      std::cout << real::ControlScript();
       return 0;
     }
     if (check->parsed()) return Check(*args);

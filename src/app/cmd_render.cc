@@ -12,7 +12,7 @@
 #include "common/error.h"
 #include "common/pose.h"
 #include "common/rng.h"
-#include "hw/sim/sim_camera.h"
+#include "sim/sim_camera.h"
 #include "render/frame_writer.h"
 #include "render/renderer.h"
 #include "render/sensor_model.h"
@@ -94,9 +94,9 @@ int Run(const RenderArgs& a) {
   // The cell as the camera sees it, from the physics world's visual bodies (what the simulated
   // camera renders): table, box, parts and, placed by the UR10's IK so that the flange carries
   // the camera to X_WC, the arm and gripper.
-  const hw::sim::CameraPlacement cell =
-      hw::sim::PlaceCameraInCell(scene, layout, X_WC, /*with_arm=*/!a.no_arm);
-  const std::vector<render::PosedMesh> meshes = hw::sim::PosedMeshes(*cell.world);
+  const sim::CameraPlacement cell =
+      sim::PlaceCameraInCell(scene, layout, X_WC, /*with_arm=*/!a.no_arm);
+  const std::vector<render::PosedMesh> meshes = sim::PosedMeshes(*cell.world);
 
   render::Renderer renderer;
   const render::SensorModel model(spec);

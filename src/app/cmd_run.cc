@@ -13,8 +13,8 @@
 #ifdef KITTWIN_HAVE_SIM_BENCH
 #include "bench/cell_from_scene.h"
 #include "bench/sim_runner.h"
-#include "hw/real/dry_run_arm.h"
-#include "hw/real/real_config.h"
+#include "real/dry_run_arm.h"
+#include "real/real_config.h"
 #include "scene/scene.h"
 #endif
 
@@ -62,12 +62,12 @@ RunFn SetupRun(CLI::App& app) {
     o.picture_iterations = i + 1;
     o.progress = bench::ProgressMode::kLines;
     bench::SimRunnerOptions ro{cli->strategy, seed, true, cli->fps, {}, {}};
-    std::unique_ptr<hw::real::DryRunArm> dry;
+    std::unique_ptr<real::DryRunArm> dry;
     const std::filesystem::path script = std::filesystem::path(cli->out) / "urscript.script";
     if (cli->dry_run) {
-      const hw::real::RealCellConfig config = hw::real::ParseRealCellConfig(s.hardware);
+      const real::RealCellConfig config = real::ParseRealCellConfig(s.hardware);
       ro.wrap_arm = [&dry, config](hw::Arm& arm) -> hw::Arm* {
-        dry = std::make_unique<hw::real::DryRunArm>(arm, config.arm);
+        dry = std::make_unique<real::DryRunArm>(arm, config.arm);
         return dry.get();
       };
       ro.done = [&dry, script] {
@@ -90,7 +90,7 @@ RunFn SetupRun(CLI::App& app) {
                 pics.c_str(), cli->dry_run ? ", urscript.script" : "");
     return rc;
 #else
-    throw RuntimeFailure("kittwin run: this build has no simulated cell (hw/sim)");
+    throw RuntimeFailure("kittwin run: this build has no simulated cell (src/sim)");
 #endif
   };
 }

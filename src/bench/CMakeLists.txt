@@ -3,10 +3,10 @@
 set(KITTWIN_BENCH_SOURCES attempt_record.cc results_log.cc summary.cc svg_plot.cc
     results_files.cc progress.cc runner.cc bench_cli.cc)
 set(KITTWIN_BENCH_DEPS kittwin_common nlohmann_json::nlohmann_json CLI11::CLI11)
-if(TARGET kittwin_hw_sim AND TARGET kittwin_task AND TARGET kittwin_scene
-   AND EXISTS ${PROJECT_SOURCE_DIR}/src/hw/sim/sim_camera.cc)
+if(TARGET kittwin_sim AND TARGET kittwin_task AND TARGET kittwin_scene
+   AND EXISTS ${PROJECT_SOURCE_DIR}/src/sim/sim_camera.cc)
   list(APPEND KITTWIN_BENCH_SOURCES cell_from_scene.cc scoring.cc sim_runner.cc)
-  list(APPEND KITTWIN_BENCH_DEPS kittwin_hw_sim kittwin_task kittwin_scene kittwin_vision
+  list(APPEND KITTWIN_BENCH_DEPS kittwin_sim kittwin_task kittwin_scene kittwin_vision
        kittwin_render kittwin_geometry)
 endif()
 kittwin_add_library(kittwin_bench SOURCES ${KITTWIN_BENCH_SOURCES} DEPS ${KITTWIN_BENCH_DEPS})

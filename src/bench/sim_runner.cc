@@ -12,8 +12,8 @@
 #include "common/file_io.h"
 #include "common/log.h"
 #include "geometry/polygon_ops.h"
-#include "hw/sim/sim_camera.h"
-#include "hw/sim/sim_cell.h"
+#include "sim/sim_camera.h"
+#include "sim/sim_cell.h"
 #include "render/renderer.h"
 #include "robot/urdf_loader.h"
 #include "scene/layout.h"
@@ -453,9 +453,9 @@ IterationOutcome SimIterationRunner::Run(int iteration, const fs::path& run_dir,
   const Rng it = Rng::ForIteration(impl_->options.seed, static_cast<uint64_t>(iteration));
   Rng layout_rng = it.Derive("layout");
   const scene::Layout layout = scene::SampleLayout(scene, layout_rng);
-  hw::sim::SimCell cell(scene, layout, impl_->arm, impl_->gripper, impl_->world_options);
+  sim::SimCell cell(scene, layout, impl_->arm, impl_->gripper, impl_->world_options);
   if (!impl_->renderer) impl_->renderer = std::make_shared<render::Renderer>();
-  hw::sim::SimCamera sim_camera(cell.world(), scene.camera, it.Derive("sensor"), {}, &cell.clock(),
+  sim::SimCamera sim_camera(cell.world(), scene.camera, it.Derive("sensor"), {}, &cell.clock(),
                                 impl_->renderer);
   StageTimes times;
   TimedCamera camera(sim_camera, times.render);

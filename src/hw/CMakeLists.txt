@@ -1,10 +1,5 @@
-# hw: the interfaces (kittwin_hw), and one library per backend.
+# hw: the contracts only (Arm, Gripper, RgbdCamera, Clock). The backends behind them are their own
+# libraries in src/sim, src/real and src/replay. arm.h speaks in robot/joint_trajectory.h's terms.
 kittwin_add_library(kittwin_hw
   SOURCES arm.cc gripper.cc
-  DEPS kittwin_common Eigen3::Eigen)
-
-foreach(backend sim real replay)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${backend}/CMakeLists.txt)
-    add_subdirectory(${backend})
-  endif()
-endforeach()
+  DEPS kittwin_common kittwin_robot Eigen3::Eigen)

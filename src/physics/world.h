@@ -107,7 +107,7 @@ class World {
   /// Meshes of table, box, parts and robot links at their current poses.
   std::vector<VisualBody> VisualBodies() const;
 
-  // ---- The robot: hw/sim only -----------------------------------------------------------------
+  // ---- The robot: src/sim only -----------------------------------------------------------------
   bool has_robot() const;
   /// Movable joints (revolute/continuous/prismatic) of the arm, then of the gripper, in model
   /// order. Index j below is into this list.

@@ -1,4 +1,4 @@
-// Frame files of a rendered (or captured) view, read back by vision/frame_io.h and hw/replay:
+// Frame files of a rendered (or captured) view, read back by vision/frame_io.h and src/replay:
 // DIR/depth.png (16-bit, mm, 0 = no data), DIR/color.png (8-bit RGB), DIR/camera.json
 // ({"width","height","fx","fy","cx","cy","depth_unit_m":0.001,"X_WC":[16, row-major]}),
 // DIR/truth.json (labels: part and box poses), DIR/cloud.ply (valid pixels as world points,

@@ -70,7 +70,7 @@ class SensorModel {
   SensorSpec spec_;
 };
 
-/// Render + sensor model in one call: what hw/sim and `kittwin render` use.
+/// Render + sensor model in one call: what src/sim and `kittwin render` use.
 DepthFrame CaptureCarmine(Renderer& renderer, const SensorModel& model,
                           const std::vector<PosedMesh>& meshes, const Pose& X_WC,
                           const CameraIntrinsics& K, Rng& rng);

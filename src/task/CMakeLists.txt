@@ -14,22 +14,41 @@ if(TARGET kittwin_planning AND EXISTS ${PROJECT_SOURCE_DIR}/src/planning/planner
 endif()
 kittwin_add_library(kittwin_task SOURCES ${KITTWIN_TASK_SOURCES} DEPS ${KITTWIN_TASK_DEPS})
 
-# The layering rule, enforced: walk the link closure of kittwin_task.
+# The layering rule, enforced: walk the link closure of kittwin_task. No truth or backend library
+# may be linked at all; Bullet may be linked by planning's sources (a $<LINK_ONLY:> entry) but never
+# reach the task's compile interface, so no task source can include a Bullet header.
 function(kittwin_task_forbidden_check target)
   set(seen "")
   set(todo ${target})
   while(todo)
     list(POP_FRONT todo t)
+    set(link_only FALSE)
+    if(t MATCHES "^\\$<LINK_ONLY:(.*)>$")
+      set(t ${CMAKE_MATCH_1})
+      set(link_only TRUE)
+    endif()
+    if(t MATCHES "^kittwin_(physics|render|scene|sim|real|replay|bench)$")
+      message(FATAL_ERROR "kittwin_task links ${t}: the task may not see ground truth "
+                          "(physics, render, scene) or a hardware backend")
+    endif()
+    if(NOT link_only AND t MATCHES "(BULLET|Bullet|LinearMath)")
+      message(FATAL_ERROR "kittwin_task's include path carries ${t}: the task may not include "
+                          "the physics engine's headers (link it PRIVATE where it is used)")
+    endif()
     if(t IN_LIST seen OR NOT TARGET ${t})
       continue()
     endif()
     list(APPEND seen ${t})
-    if(t MATCHES "^kittwin_(physics|render|scene|hw_sim|hw_real|hw_replay|bench)$")
-      message(FATAL_ERROR "kittwin_task links ${t}: the task may not see ground truth "
-                          "(physics, render, scene) or a hardware backend")
+    if(t STREQUAL target)
+      get_target_property(deps ${t} LINK_LIBRARIES)
+    else()
+      get_target_property(deps ${t} INTERFACE_LINK_LIBRARIES)
     endif()
-    get_target_property(deps ${t} LINK_LIBRARIES)
     if(deps)
+      if(link_only)
+        list(TRANSFORM deps PREPEND "$<LINK_ONLY:")
+        list(TRANSFORM deps APPEND ">")
+      endif()
       list(APPEND todo ${deps})
     endif()
   endwhile()

@@ -1,6 +1,6 @@
 // Reading and writing recorded depth frames: DIR/depth.png (16-bit single-channel PNG, mm,
 // 0 = no data) with DIR/camera.json ({"width","height","fx","fy","cx","cy","depth_unit_m",
-// "X_WC": 16 numbers row-major}). Used by the vision command and hw/replay. Every malformed
+// "X_WC": 16 numbers row-major}). Used by the vision command and src/replay. Every malformed
 // input (empty, truncated, not PNG, not 16-bit, wrong size, all zero, bad JSON) throws
 // InputError naming the file and the problem.
 #pragma once

@@ -5,7 +5,7 @@ kittwin_add_test(sensor_model_test SOURCES sensor_model_test.cc DEPS kittwin_ren
 # The frame files need no GL context: a unit test.
 kittwin_add_test(frame_writer_test SOURCES frame_writer_test.cc DEPS kittwin_render LABELS unit)
 # Golden images of the paper cell's overviews (needs the simulated cell: the arm placed by IK).
-if(TARGET kittwin_hw_sim)
-  kittwin_add_test(golden_test SOURCES golden_test.cc DEPS kittwin_hw_sim kittwin_render
+if(TARGET kittwin_sim)
+  kittwin_add_test(golden_test SOURCES golden_test.cc DEPS kittwin_sim kittwin_render
                    LABELS integration)
 endif()

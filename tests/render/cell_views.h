@@ -10,7 +10,7 @@
 
 #include "common/error.h"
 #include "common/rng.h"
-#include "hw/sim/sim_camera.h"
+#include "sim/sim_camera.h"
 #include "scene/layout.h"
 #include "scene/scene.h"
 
@@ -28,7 +28,7 @@ inline std::filesystem::path CellPath() {
 struct CellView {
   scene::Scene scene;
   scene::Layout layout;
-  hw::sim::CameraPlacement placement;
+  sim::CameraPlacement placement;
   Pose X_WC;
   std::vector<PosedMesh> meshes;
   int triangles = 0;
@@ -44,8 +44,8 @@ inline std::unique_ptr<CellView> MakeCellView(const std::filesystem::path& scene
   const scene::View* v = cv->scene.FindView(view);
   if (!v) throw InputError(scene_file.string() + ": no view " + view);
   cv->X_WC = v->X_WC;
-  cv->placement = hw::sim::PlaceCameraInCell(cv->scene, cv->layout, cv->X_WC, with_arm);
-  cv->meshes = hw::sim::PosedMeshes(*cv->placement.world);
+  cv->placement = sim::PlaceCameraInCell(cv->scene, cv->layout, cv->X_WC, with_arm);
+  cv->meshes = sim::PosedMeshes(*cv->placement.world);
   for (const auto& m : cv->meshes) cv->triangles += static_cast<int>(m.mesh->triangles.size());
   return cv;
 }

@@ -12,7 +12,7 @@ namespace {
 TEST(TaskLayering, NoSourceIncludesGroundTruthOrABackend) {
   const std::filesystem::path dir = std::filesystem::path(KITTWIN_SOURCE_DIR) / "src" / "task";
   const std::regex forbidden(
-      R"(#\s*include\s*["<](physics|render|scene|bench|hw/sim|hw/real|hw/replay)/)");
+      R"(#\s*include\s*["<](physics|render|scene|bench|sim|real|replay|bullet|BulletCollision|BulletDynamics|LinearMath)/|btBulletDynamicsCommon|btBulletCollisionCommon)");
   int files = 0;
   for (const auto& e : std::filesystem::directory_iterator(dir)) {
     const auto ext = e.path().extension();
@@ -30,7 +30,7 @@ TEST(TaskLayering, NoSourceIncludesGroundTruthOrABackend) {
   std::ifstream cm(dir / "CMakeLists.txt");
   std::stringstream ss;
   ss << cm.rdbuf();
-  const std::regex linked(R"(kittwin_(physics|render|scene|hw_sim|hw_real|hw_replay|bench)\b)");
+  const std::regex linked(R"(kittwin_(physics|render|scene|sim|real|replay|bench)\b|BULLET)");
   // The names may appear only inside the configure-time check's pattern.
   std::string text = ss.str();
   const auto check = text.find("kittwin_task_forbidden_check");

@@ -16,8 +16,8 @@ endforeach()
 kittwin_add_test(vision_pipeline_test SOURCES pipeline_test.cc
                  DEPS kittwin_vision kittwin_vision_synthetic LABELS integration)
 
-# The issue's statistics on frames rendered by the project's own camera (render + hw/sim).
-if(TARGET kittwin_hw_sim AND TARGET kittwin_scene)
+# The issue's statistics on frames rendered by the project's own camera (render + src/sim).
+if(TARGET kittwin_sim AND TARGET kittwin_scene)
   kittwin_add_test(vision_rendered_frames_test SOURCES rendered_frames_test.cc
-                   DEPS kittwin_vision kittwin_hw_sim kittwin_render kittwin_scene LABELS integration)
+                   DEPS kittwin_vision kittwin_sim kittwin_render kittwin_scene LABELS integration)
 endif()

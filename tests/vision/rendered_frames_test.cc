@@ -17,7 +17,7 @@
 #include <opencv2/core/utility.hpp>
 
 #include "common/rng.h"
-#include "hw/sim/sim_camera.h"
+#include "sim/sim_camera.h"
 #include "render/renderer.h"
 #include "render/sensor_model.h"
 #include "scene/layout.h"
@@ -68,8 +68,8 @@ class Cell {
     return scene::SampleLayout(scene_, r);
   }
   PosedFrame Capture(const scene::Layout& layout, const Pose& X_WC, Rng& rng) {
-    const auto cell = hw::sim::PlaceCameraInCell(scene_, layout, X_WC, /*with_arm=*/true);
-    const auto meshes = hw::sim::PosedMeshes(*cell.world);
+    const auto cell = sim::PlaceCameraInCell(scene_, layout, X_WC, /*with_arm=*/true);
+    const auto meshes = sim::PosedMeshes(*cell.world);
     const render::SensorModel model(spec_);
     PosedFrame f;
     f.X_WC = X_WC;

@@ -1,6 +1,0 @@
-# kittwin_hw_sim: the simulated cell behind the hw interfaces (physics world, arm, gripper, clock).
-if(TARGET kittwin_physics)
-  kittwin_add_library(kittwin_hw_sim
-    SOURCES sim_clock.cc sim_arm.cc sim_gripper.cc sim_cell.cc sim_camera.cc
-    DEPS kittwin_hw kittwin_physics kittwin_render)
-endif()

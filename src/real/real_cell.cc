@@ -1,0 +1,20 @@
+#include "real/real_cell.h"
+
+namespace kittwin::real {
+
+RealCell ConnectRealCell(const RealCellConfig& config, bool open_camera) {
+  RealCell cell;
+  cell.X_FC = config.X_FC;
+  cell.clock = std::make_unique<SteadyClock>();
+  cell.arm = std::make_unique<UrArm>(config.arm);
+  cell.arm->Connect();
+  cell.gripper = std::make_unique<RobotiqGripper>(config.gripper);
+  cell.gripper->Connect();
+  if (open_camera) {
+    cell.camera = std::make_unique<OpenniCamera>(config.camera);
+    cell.camera->Open();
+  }
+  return cell;
+}
+
+}  // namespace kittwin::real

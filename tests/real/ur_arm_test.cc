@@ -1,0 +1,312 @@
+// UrArm against the UR controller peer: handshake, program upload, streamed motion, the checks
+// before motion, and the scripted faults (protective stop, dropped connection, late package,
+// wrong protocol version). Every fault test asserts the status and that no motion is resent.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <thread>
+
+#include "common/error.h"
+#include "real/motion_guard.h"
+#include "real/ur_arm.h"
+#include "ur_controller_peer.h"
+
+namespace kittwin::real {
+namespace {
+
+using peers::PeerCommand;
+using peers::UrControllerPeer;
+using peers::UrPeerOptions;
+
+robot::JointVector Home() {
+  robot::JointVector q;
+  q << 0.0, -1.5708, 1.5708, -1.5708, -1.5708, 0.0;
+  return q;
+}
+
+UrArmConfig ConfigFor(const UrControllerPeer& peer) {
+  UrArmConfig c;
+  c.host = "127.0.0.1";
+  c.rtde_port = peer.rtde_port();
+  c.script_port = peer.script_port();
+  c.watchdog_s = 0.3;  // generous on a loaded test machine; the late-package test uses 0.1
+  c.limits.max_joint_speed_rad_s = 1.0;
+  c.limits.max_tcp_speed_m_s = 1.5;
+  return c;
+}
+
+robot::JointTrajectory Move(const robot::JointVector& q0, const robot::JointVector& q1,
+                            double duration_s) {
+  robot::JointTrajectory t;
+  const int n = 5;
+  for (int i = 0; i <= n; ++i) {
+    const double s = static_cast<double>(i) / n;
+    t.t_s.push_back(s * duration_s);
+    t.q.push_back(q0 + s * (q1 - q0));
+  }
+  return t;
+}
+
+int MotionCommands(const std::vector<PeerCommand>& commands) {
+  int n = 0;
+  for (const auto& c : commands)
+    if (c.command == 4 || c.command == 1 || c.command == 2) ++n;
+  return n;
+}
+
+bool HasStopCommand(const std::vector<PeerCommand>& commands) {
+  for (const auto& c : commands)
+    if (c.command == 3) return true;
+  return false;
+}
+
+// Bounded wait for something the peer does on its own thread.
+template <typename F>
+bool Eventually(F f) {
+  for (int i = 0; i < 200; ++i) {
+    if (f()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return f();
+}
+
+bool ReceivedStopProgram(const UrControllerPeer& peer) {
+  for (const auto& p : peer.programs())
+    if (p.find("def kittwin_stop():") != std::string::npos) return true;
+  return false;
+}
+
+TEST(UrArmTest, ConnectsUploadsTheControlProgramAndReportsState) {
+  UrPeerOptions o;
+  o.q0 = Home();
+  UrControllerPeer peer(o);
+  UrArm arm(ConfigFor(peer));
+  arm.Connect();
+  ASSERT_EQ(peer.programs().size(), 1u);
+  EXPECT_NE(peer.programs()[0].find("def kittwin_control():"), std::string::npos);
+  EXPECT_EQ(peer.requested_versions(), std::vector<uint16_t>{2});
+  EXPECT_EQ(arm.controller_version().ToString(), "3.15.7.106331");
+  const hw::ArmState s = arm.GetState();
+  EXPECT_TRUE(s.ready);
+  EXPECT_LT((s.q - Home()).norm(), 1e-9);
+  const Pose X = Ur10Flange(Home());
+  EXPECT_LT((s.X_BF.translation() - X.translation()).norm(), 1e-9);
+  EXPECT_LT(AngleBetween(s.X_BF.linear(), X.linear()), 1e-9);
+  EXPECT_EQ(MotionCommands(peer.commands()), 0);
+}
+
+TEST(UrArmTest, ExecutesATrajectoryAsStreamedServojSetpoints) {
+  UrPeerOptions o;
+  o.q0 = Home();
+  UrControllerPeer peer(o);
+  UrArm arm(ConfigFor(peer));
+  arm.Connect();
+  robot::JointVector q1 = Home();
+  q1[0] += 0.2;
+  q1[5] -= 0.1;
+  const auto traj = Move(Home(), q1, 0.4);
+  const hw::MotionResult r = arm.Execute(traj);
+  ASSERT_EQ(r.status, hw::MotionStatus::kDone) << r.message;
+  EXPECT_LT((peer.q() - q1).cwiseAbs().maxCoeff(), 0.005);
+  EXPECT_LT((arm.GetState().q - q1).cwiseAbs().maxCoeff(), 0.005);
+  // Every setpoint after the first was taken: 0.4 s at 125 Hz = 50 of them.
+  EXPECT_EQ(peer.setpoints(), static_cast<int>(SampleTrajectory(traj, 0.008, 1.0).size()) - 1);
+  EXPECT_EQ(MotionCommands(peer.commands()), 1);
+  // A second motion back works too and is a new command.
+  const hw::MotionResult back = arm.Execute(Move(arm.GetState().q, Home(), 0.4));
+  ASSERT_EQ(back.status, hw::MotionStatus::kDone) << back.message;
+  EXPECT_EQ(MotionCommands(peer.commands()), 2);
+}
+
+TEST(UrArmTest, TimeScaleStretchesTheStream) {
+  UrPeerOptions o;
+  o.q0 = Home();
+  UrControllerPeer peer(o);
+  UrArmConfig c = ConfigFor(peer);
+  c.time_scale = 2.0;
+  UrArm arm(c);
+  arm.Connect();
+  robot::JointVector q1 = Home();
+  q1[0] += 0.1;
+  ASSERT_EQ(arm.Execute(Move(Home(), q1, 0.2)).status, hw::MotionStatus::kDone);
+  EXPECT_EQ(peer.setpoints(), 50);  // 0.2 s * 2 at 125 Hz
+}
+
+TEST(UrArmTest, RefusesMotionOutsideLimitsWorkspaceAndSpeedCapWithoutSending) {
+  UrPeerOptions o;
+  o.q0 = Home();
+  UrControllerPeer peer(o);
+  UrArmConfig c = ConfigFor(peer);
+  c.limits.q_max_rad[0] = 0.1;
+  c.limits.workspace_max_m.z() = 1.0;
+  UrArm arm(c);
+  arm.Connect();
+  robot::JointVector q1 = Home();
+  q1[0] = 0.3;  // beyond the narrowed base limit
+  hw::MotionResult r = arm.Execute(Move(Home(), q1, 1.0));
+  EXPECT_EQ(r.status, hw::MotionStatus::kRejected);
+  EXPECT_NE(r.message.find("base joint"), std::string::npos) << r.message;
+
+  robot::JointVector up = Home();
+  up[1] = -1.5708;
+  up[2] = 0.0;  // arm straight up: flange far above z = 1 m
+  r = arm.Execute(Move(Home(), up, 4.0));
+  EXPECT_EQ(r.status, hw::MotionStatus::kRejected);
+  EXPECT_NE(r.message.find("workspace box"), std::string::npos) << r.message;
+
+  robot::JointVector fast = Home();
+  fast[5] += 0.5;
+  r = arm.Execute(Move(Home(), fast, 0.2));  // 2.5 rad/s > 1 rad/s cap
+  EXPECT_EQ(r.status, hw::MotionStatus::kRejected);
+  EXPECT_NE(r.message.find("speed cap"), std::string::npos) << r.message;
+
+  robot::JointVector elsewhere = Home();
+  elsewhere[3] += 0.3;
+  r = arm.Execute(Move(elsewhere, Home(), 1.0));
+  EXPECT_EQ(r.status, hw::MotionStatus::kRejected);
+  EXPECT_NE(r.message.find("away from the actual joints"), std::string::npos) << r.message;
+
+  EXPECT_EQ(MotionCommands(peer.commands()), 0);
+}
+
+TEST(UrArmTest, RefusesMotionUnlessRunningAndSafetyNormal) {
+  UrPeerOptions o;
+  o.q0 = Home();
+  UrControllerPeer peer(o);
+  UrArm arm(ConfigFor(peer));
+  arm.Connect();
+  robot::JointVector q1 = Home();
+  q1[0] += 0.1;
+  peer.SetSafetyMode(2);  // reduced
+  ASSERT_TRUE(Eventually([&] { return arm.LatestRtdeState().safety_mode == 2; }));
+  hw::MotionResult r = arm.Execute(Move(Home(), q1, 0.5));
+  EXPECT_EQ(r.status, hw::MotionStatus::kRejected);
+  EXPECT_NE(r.message.find("safety mode is 2 (reduced)"), std::string::npos) << r.message;
+  EXPECT_FALSE(arm.GetState().ready);
+  peer.SetSafetyMode(1);
+  peer.SetRobotMode(5);  // idle
+  ASSERT_TRUE(Eventually([&] { return arm.LatestRtdeState().robot_mode == 5; }));
+  r = arm.Execute(Move(Home(), q1, 0.5));
+  EXPECT_EQ(r.status, hw::MotionStatus::kRejected);
+  EXPECT_NE(r.message.find("robot mode is 5 (idle)"), std::string::npos) << r.message;
+  EXPECT_EQ(MotionCommands(peer.commands()), 0);
+}
+
+TEST(UrArmTest, ConnectFailsClearlyWhenTheProgramCannotStart) {
+  UrPeerOptions o;
+  o.q0 = Home();
+  o.robot_mode = 3;  // power off
+  UrControllerPeer peer(o);
+  UrArmConfig c = ConfigFor(peer);
+  c.script_start_timeout_s = 0.5;
+  UrArm arm(c);
+  try {
+    arm.Connect();
+    FAIL() << "connected to a powered-off robot";
+  } catch (const RuntimeFailure& e) {
+    EXPECT_NE(std::string(e.what()).find("robot mode 3 (power off)"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(arm.Execute(Move(Home(), Home(), 0.1)).status, hw::MotionStatus::kRejected);
+  EXPECT_EQ(MotionCommands(peer.commands()), 0);
+}
+
+TEST(UrArmTest, ProtectiveStopMidMoveStopsAndIsNotRetried) {
+  UrPeerOptions o;
+  o.q0 = Home();
+  o.fault = UrPeerOptions::Fault::kProtectiveStop;
+  o.fault_after_setpoints = 20;
+  UrControllerPeer peer(o);
+  UrArm arm(ConfigFor(peer));
+  arm.Connect();
+  robot::JointVector q1 = Home();
+  q1[0] += 0.5;
+  const hw::MotionResult r = arm.Execute(Move(Home(), q1, 1.0));
+  EXPECT_EQ(r.status, hw::MotionStatus::kProtectiveStop);
+  EXPECT_NE(r.message.find("protective stop"), std::string::npos) << r.message;
+  EXPECT_TRUE(peer.fault_struck());
+  // Stopped short of the goal, never resent; a stop command followed.
+  EXPECT_GT((peer.q() - q1).cwiseAbs().maxCoeff(), 0.1);
+  EXPECT_TRUE(Eventually([&] { return HasStopCommand(peer.commands()); }));
+  EXPECT_EQ(MotionCommands(peer.commands()), 1);
+  // While the stop lasts, further motion is refused.
+  const hw::MotionResult again = arm.Execute(Move(arm.GetState().q, q1, 1.0));
+  EXPECT_EQ(again.status, hw::MotionStatus::kRejected);
+  EXPECT_EQ(MotionCommands(peer.commands()), 1);
+}
+
+TEST(UrArmTest, DroppedConnectionMidMoveStopsAndIsNotRetried) {
+  UrPeerOptions o;
+  o.q0 = Home();
+  o.fault = UrPeerOptions::Fault::kDropConnection;
+  o.fault_after_setpoints = 20;
+  UrControllerPeer peer(o);
+  UrArm arm(ConfigFor(peer));
+  arm.Connect();
+  robot::JointVector q1 = Home();
+  q1[0] += 0.5;
+  const hw::MotionResult r = arm.Execute(Move(Home(), q1, 1.0));
+  EXPECT_EQ(r.status, hw::MotionStatus::kConnectionLost) << r.message;
+  EXPECT_NE(r.message.find("closed"), std::string::npos) << r.message;
+  // RTDE is gone: the stop goes over the script port.
+  EXPECT_TRUE(Eventually([&] { return ReceivedStopProgram(peer); }));
+  EXPECT_EQ(MotionCommands(peer.commands()), 1);
+  EXPECT_FALSE(arm.connected());
+  const hw::MotionResult again = arm.Execute(Move(Home(), q1, 1.0));
+  EXPECT_NE(again.status, hw::MotionStatus::kDone);
+  EXPECT_NE(again.message.find("Connect() again"), std::string::npos) << again.message;
+  EXPECT_EQ(MotionCommands(peer.commands()), 1);
+}
+
+TEST(UrArmTest, LateStatePackageCountsAsLostConnection) {
+  UrPeerOptions o;
+  o.q0 = Home();
+  o.fault = UrPeerOptions::Fault::kSlowPacket;
+  o.fault_after_setpoints = 20;
+  o.slow_packet_delay_s = 0.5;
+  UrControllerPeer peer(o);
+  UrArmConfig c = ConfigFor(peer);
+  c.watchdog_s = 0.1;  // the 100 ms
+  UrArm arm(c);
+  arm.Connect();
+  robot::JointVector q1 = Home();
+  q1[0] += 0.5;
+  const hw::MotionResult r = arm.Execute(Move(Home(), q1, 1.0));
+  EXPECT_EQ(r.status, hw::MotionStatus::kConnectionLost) << r.message;
+  EXPECT_NE(r.message.find("no state package"), std::string::npos) << r.message;
+  EXPECT_TRUE(Eventually([&] { return HasStopCommand(peer.commands()); }));
+  EXPECT_TRUE(Eventually([&] { return ReceivedStopProgram(peer); }));
+  EXPECT_EQ(MotionCommands(peer.commands()), 1);
+  EXPECT_EQ(arm.Execute(Move(arm.GetState().q, q1, 1.0)).status, hw::MotionStatus::kConnectionLost);
+  EXPECT_EQ(MotionCommands(peer.commands()), 1);
+}
+
+TEST(UrArmTest, WrongProtocolVersionFailsBeforeAnyProgramIsSent) {
+  UrPeerOptions o;
+  o.accept_protocol_v2 = false;
+  UrControllerPeer peer(o);
+  UrArm arm(ConfigFor(peer));
+  try {
+    arm.Connect();
+    FAIL() << "connected although the controller rejected protocol version 2";
+  } catch (const RuntimeFailure& e) {
+    EXPECT_NE(std::string(e.what()).find("protocol version 2"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(peer.requested_versions(), std::vector<uint16_t>{2});
+  EXPECT_TRUE(peer.programs().empty());
+  EXPECT_EQ(arm.Execute(Move(Home(), Home(), 0.1)).status, hw::MotionStatus::kRejected);
+}
+
+TEST(UrArmTest, StopSendsAStopCommand) {
+  UrPeerOptions o;
+  o.q0 = Home();
+  UrControllerPeer peer(o);
+  UrArm arm(ConfigFor(peer));
+  arm.Connect();
+  arm.Stop();
+  EXPECT_TRUE(Eventually([&] { return HasStopCommand(peer.commands()); }));
+  EXPECT_EQ(MotionCommands(peer.commands()), 0);
+}
+
+}  // namespace
+}  // namespace kittwin::real

@@ -1,0 +1,102 @@
+// ReplayCamera and the recorded-frame reader: the `kittwin render` folder format, single folder
+// and numbered subfolders, and clear InputErrors for broken recordings.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+
+#include "common/error.h"
+#include "replay/replay_camera.h"
+
+namespace kittwin::replay {
+namespace {
+namespace fs = std::filesystem;
+
+fs::path TempDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("kittwin_replay_test_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+void WriteFrame(const fs::path& dir, uint16_t value, bool colour = false) {
+  fs::create_directories(dir);
+  cv::Mat depth(4, 6, CV_16UC1, cv::Scalar(value));
+  depth.at<uint16_t>(1, 2) = 0;
+  cv::imwrite((dir / "depth.png").string(), depth);
+  if (colour)
+    cv::imwrite((dir / "color.png").string(), cv::Mat(4, 6, CV_8UC3, cv::Scalar(10, 20, 30)));
+  std::ofstream(dir / "camera.json")
+      << R"({"width": 6, "height": 4, "fx": 583.0, "fy": 579.0, "cx": 3.0, "cy": 2.0,
+           "depth_unit_m": 0.001,
+           "X_WC": [1,0,0,0.1, 0,1,0,0.2, 0,0,1,0.9, 0,0,0,1]})";
+}
+
+TEST(ReplayCameraTest, ReadsOneFrameFolder) {
+  const fs::path d = TempDir("one");
+  WriteFrame(d, 750, true);
+  const RecordedFrame r = ReadRecordedFrame(d);
+  EXPECT_EQ(r.frame.K.width, 6);
+  EXPECT_DOUBLE_EQ(r.frame.K.fx, 583.0);
+  EXPECT_EQ(r.frame.at(0, 0), 750);
+  EXPECT_EQ(r.frame.at(2, 1), 0);
+  ASSERT_TRUE(r.X_WC);
+  EXPECT_DOUBLE_EQ(r.X_WC->translation().z(), 0.9);
+  ASSERT_EQ(r.frame.rgb.size(), 6u * 4 * 3);
+  EXPECT_EQ(r.frame.rgb[0], 30);  // RGB order (the PNG is BGR 10, 20, 30)
+  ReplayCamera cam(d);
+  EXPECT_EQ(cam.size(), 1u);
+  EXPECT_EQ(cam.Intrinsics().height, 4);
+  EXPECT_EQ(cam.Capture().at(5, 3), 750);
+  EXPECT_THROW(cam.Capture(), RuntimeFailure);
+  fs::remove_all(d);
+}
+
+TEST(ReplayCameraTest, PlaysNumberedSubfoldersInOrderAndLoops) {
+  const fs::path d = TempDir("many");
+  WriteFrame(d / "0001", 600);
+  WriteFrame(d / "0000", 500);
+  WriteFrame(d / "0002", 700);
+  fs::create_directories(d / "notes");
+  ReplayCamera cam(d, /*loop=*/true);
+  ASSERT_EQ(cam.size(), 3u);
+  EXPECT_EQ(cam.Capture().at(0, 0), 500);
+  const DepthFrame f = cam.Capture();
+  EXPECT_EQ(f.at(0, 0), 600);
+  EXPECT_GT(f.timestamp_us, 0);
+  EXPECT_EQ(cam.Capture().at(0, 0), 700);
+  EXPECT_EQ(cam.Capture().at(0, 0), 500);
+  ASSERT_TRUE(cam.last_X_WC());
+  fs::remove_all(d);
+}
+
+TEST(ReplayCameraTest, BrokenRecordingsAreInputErrors) {
+  const fs::path d = TempDir("broken");
+  EXPECT_THROW(ReplayCamera cam(d), InputError);  // empty
+  WriteFrame(d, 500);
+  std::ofstream(d / "camera.json") << R"({"width": 6, "height": 4, "fx": 583.0})";
+  try {
+    ReadRecordedFrame(d);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("key 'fy'"), std::string::npos) << e.what();
+  }
+  std::ofstream(d / "camera.json")
+      << R"({"width": 8, "height": 4, "fx": 1, "fy": 1, "cx": 1, "cy": 1})";
+  try {
+    ReadRecordedFrame(d);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is 6x4 but camera.json says 8x4"), std::string::npos)
+        << e.what();
+  }
+  cv::imwrite((d / "depth.png").string(), cv::Mat(4, 6, CV_8UC1, cv::Scalar(1)));
+  std::ofstream(d / "camera.json")
+      << R"({"width": 6, "height": 4, "fx": 1, "fy": 1, "cx": 1, "cy": 1})";
+  EXPECT_THROW(ReadRecordedFrame(d), InputError);
+  fs::remove_all(d);
+}
+
+}  // namespace
+}  // namespace kittwin::replay
