@@ -309,7 +309,7 @@ void WriteResults(const std::filesystem::path& dir, const RunInfo& info, const R
   }
   WriteFileAtomic(dir / "plots/position_error.svg",
                   HistogramSvg(pos_mm, 0.0, 10.0, 20, {"Position error in the pocket", "attempts"},
-                               "centroid distance from the pocket's (mm)"));
+                               "centroid distance from the pocket's (mm)", "mm"));
   WriteFileAtomic(dir / "report.md", ReportMarkdown(info, log, sm));
 }
 

@@ -21,9 +21,32 @@ std::string Label(double v) {
   return buf;
 }
 
-// Frame, title, y axis with 5 ticks. Returns the plot area through the out-parameters.
-void Frame(std::ostringstream& s, const ChartStyle& st, double y_max, double& x0, double& y0,
-           double& w, double& h) {
+}  // namespace
+
+double TickStep(double y_max) {
+  if (!(y_max > 0)) return 1;
+  const double raw = y_max / 7.0;  // at most 7 intervals
+  double step = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0, 10.0}) {
+    if (m * step >= raw * (1 - 1e-9)) return m * step;
+  }
+  return 10 * step;
+}
+
+std::vector<double> AxisTicks(double y_max) {
+  const double step = TickStep(y_max);
+  const int n = std::max(1, static_cast<int>(std::ceil(y_max / step - 1e-9)));
+  std::vector<double> ticks;
+  for (int i = 0; i <= n; ++i) ticks.push_back(step * i);
+  return ticks;
+}
+
+namespace {
+
+// Frame, title, y axis with ticks at AxisTicks(y_max). Returns the plot area through the
+// out-parameters and the axis top (the last tick) as the value drawn at the top of the area.
+double Frame(std::ostringstream& s, const ChartStyle& st, double y_max, double& x0, double& y0,
+             double& w, double& h) {
   x0 = 60;
   y0 = 40;
   w = st.width - 80.0;
@@ -34,9 +57,10 @@ void Frame(std::ostringstream& s, const ChartStyle& st, double y_max, double& x0
     << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
     << "<text x=\"" << st.width / 2 << "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">"
     << XmlEscape(st.title) << "</text>\n";
-  for (int i = 0; i <= 5; ++i) {
-    const double v = y_max * i / 5.0;
-    const double y = y0 + h - h * i / 5.0;
+  const std::vector<double> ticks = AxisTicks(y_max);
+  const double top = ticks.back();
+  for (double v : ticks) {
+    const double y = y0 + h - h * v / top;
     s << "<line x1=\"" << Num(x0) << "\" y1=\"" << Num(y) << "\" x2=\"" << Num(x0 + w)
       << "\" y2=\"" << Num(y) << "\" stroke=\"#ddd\"/>\n"
       << "<text x=\"" << Num(x0 - 6) << "\" y=\"" << Num(y + 4) << "\" text-anchor=\"end\">"
@@ -48,6 +72,7 @@ void Frame(std::ostringstream& s, const ChartStyle& st, double y_max, double& x0
     << "\" y2=\"" << Num(y0 + h) << "\" stroke=\"black\"/>\n"
     << "<text x=\"16\" y=\"" << Num(y0 + h / 2) << "\" text-anchor=\"middle\" transform=\"rotate(-90 16 "
     << Num(y0 + h / 2) << ")\">" << XmlEscape(st.y_label) << "</text>\n";
+  return top;
 }
 
 }  // namespace
@@ -75,7 +100,7 @@ std::string BarChartSvg(const std::vector<Bar>& bars, const ChartStyle& st) {
   }
   std::ostringstream s;
   double x0, y0, w, h;
-  Frame(s, st, y_max, x0, y0, w, h);
+  y_max = Frame(s, st, y_max, x0, y0, w, h);
   const double slot = bars.empty() ? w : w / bars.size();
   auto Y = [&](double v) { return y0 + h - h * std::clamp(v / y_max, 0.0, 1.0); };
   for (size_t i = 0; i < bars.size(); ++i) {
@@ -102,7 +127,8 @@ std::string BarChartSvg(const std::vector<Bar>& bars, const ChartStyle& st) {
 }
 
 std::string HistogramSvg(const std::vector<double>& values, double lo, double hi, int bins,
-                         const ChartStyle& st, const std::string& x_label) {
+                         const ChartStyle& st, const std::string& x_label,
+                         const std::string& unit) {
   bins = std::max(1, bins);
   std::vector<int> counts(bins, 0);
   for (double v : values) {
@@ -111,7 +137,9 @@ std::string HistogramSvg(const std::vector<double>& values, double lo, double hi
   }
   std::vector<Bar> bars;
   for (int k = 0; k < bins; ++k) {
-    bars.push_back({Label(lo + (hi - lo) * k / bins), static_cast<double>(counts[k])});
+    std::string label = Label(lo + (hi - lo) * k / bins);
+    if (k == bins - 1) label = "\u2265 " + label + (unit.empty() ? "" : " " + unit);
+    bars.push_back({label, static_cast<double>(counts[k])});
   }
   ChartStyle s2 = st;
   if (s2.y_label.empty()) s2.y_label = "count";
