@@ -1,0 +1,88 @@
+#include "bench/iteration_pictures.h"
+
+#include <cstdio>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "common/file_io.h"
+#include "vision/debug_draw.h"
+
+namespace kittwin::bench {
+
+namespace fs = std::filesystem;
+
+cv::Mat ColourBgr(const DepthFrame& f) {
+  if (f.rgb.size() != static_cast<size_t>(f.K.width) * f.K.height * 3) {
+    cv::Mat depth(f.K.height, f.K.width, CV_16UC1, const_cast<uint16_t*>(f.depth_mm.data()));
+    return vision::DepthPicture(depth.clone());
+  }
+  cv::Mat rgb(f.K.height, f.K.width, CV_8UC3, const_cast<uint8_t*>(f.rgb.data()));
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  return bgr;
+}
+
+cv::Mat ViewBgr(const render::RenderedView& v) {
+  cv::Mat rgb(v.K.height, v.K.width, CV_8UC3, const_cast<uint8_t*>(v.rgb.data()));
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  return bgr;
+}
+
+IterationPictures::IterationPictures(const vision::Pipeline& pipeline, fs::path run_dir,
+                                     fs::path picture_dir, bool every)
+    : pipeline_(pipeline),
+      run_dir_(std::move(run_dir)),
+      picture_dir_(std::move(picture_dir)),
+      every_(every) {}
+
+void IterationPictures::OnFrame(const std::string& step, const PosedFrame& f) {
+  if (picture_dir_.empty()) return;
+  if (step == "parts_overview") parts_frame_ = f;
+  if (step == "box_overview") box_frame_ = f;
+  if (every_) SaveDetections(step, f);
+}
+
+// The detections (green) and rejected candidates with their rule (red) of what the task saw.
+void IterationPictures::SaveDetections(const std::string& step, const PosedFrame& f) {
+  char name[64];
+  std::snprintf(name, sizeof(name), "%03d_%s.png", frame_count_++, step.c_str());
+  cv::Mat bgr = ColourBgr(f.frame);
+  const vision::ViewKind kind = step.find("hole") != std::string::npos || step == "box_overview"
+                                    ? vision::ViewKind::kHoles
+                                    : vision::ViewKind::kObjects;
+  const vision::DetectionResult r = pipeline_.Detect(f, kind);
+  vision::DrawDetections(bgr, r.detections, r.rejected);
+  Save(bgr, name);
+}
+
+void IterationPictures::OnEvent(task::TaskEvent e, const task::AttemptReport& /*a*/) {
+  if (e == task::TaskEvent::kOverviewsDone) DrawOverviews();
+}
+
+void IterationPictures::SavePlacedBox(render::Renderer& renderer,
+                                      const std::vector<render::PosedMesh>& meshes) {
+  if (picture_dir_.empty() || !box_frame_) return;
+  const render::RenderedView v = renderer.Render(meshes, box_frame_->X_WC, box_frame_->frame.K);
+  Save(ViewBgr(v), "placed_box.png");
+}
+
+void IterationPictures::Save(const cv::Mat& bgr, const std::string& name) {
+  const fs::path rel = picture_dir_ / name;
+  EnsureDirectory((run_dir_ / rel).parent_path());
+  if (cv::imwrite((run_dir_ / rel).string(), bgr)) written_.push_back(rel.string());
+}
+
+void IterationPictures::DrawOverviews() {
+  if (picture_dir_.empty() || !parts_frame_ || !box_frame_) return;
+  const auto objects =
+      pipeline_.Detect(*parts_frame_, vision::ViewKind::kObjects).Of(vision::ViewKind::kObjects);
+  const auto holes = pipeline_.Detect(*box_frame_, vision::ViewKind::kHoles, nullptr, 1000)
+                         .Of(vision::ViewKind::kHoles);
+  const auto m = pipeline_.Match(objects, holes, pipeline_.params().match_mode);
+  Save(vision::DrawMatches(ColourBgr(parts_frame_->frame), objects, ColourBgr(box_frame_->frame),
+                           holes, m, false),
+       "overviews_matches.png");
+}
+
+}  // namespace kittwin::bench

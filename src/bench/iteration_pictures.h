@@ -1,0 +1,54 @@
+// The pictures of one iteration, PNG files under run_dir/picture_dir: with `every`, each frame
+// the task looked at with what the vision found on it (NNN_<step>.png); the two overviews'
+// matches (overviews_matches.png); the box at the end (placed_box.png). None when picture_dir
+// is empty. A picture that cannot be written is left out; rendering errors are thrown.
+#pragma once
+
+#include <filesystem>
+#include <opencv2/core/mat.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/depth_frame.h"
+#include "render/renderer.h"
+#include "task/kitting_task.h"
+#include "vision/pipeline.h"
+
+namespace kittwin::bench {
+
+/// A frame's colour image as BGR, or its depth as a grey picture when it has no colour.
+cv::Mat ColourBgr(const DepthFrame& f);
+/// A rendered view's colour as BGR.
+cv::Mat ViewBgr(const render::RenderedView& v);
+
+class IterationPictures : public task::TaskObserver {
+ public:
+  /// `pipeline` (the task's own, so the pictures show what it saw) must outlive this.
+  IterationPictures(const vision::Pipeline& pipeline, std::filesystem::path run_dir,
+                    std::filesystem::path picture_dir, bool every);
+
+  void OnFrame(const std::string& step, const PosedFrame& f) override;
+  /// kOverviewsDone: the overviews' matches; every other event is not drawn.
+  void OnEvent(task::TaskEvent e, const task::AttemptReport& a) override;
+  /// The box as the overview camera saw it, rendered from `meshes` (the cell without the arm:
+  /// the arm ends the task above the box, at or around the overview camera's pose).
+  void SavePlacedBox(render::Renderer& renderer, const std::vector<render::PosedMesh>& meshes);
+
+  /// The pictures written, relative to run_dir, in the order they were written.
+  const std::vector<std::string>& written() const { return written_; }
+
+ private:
+  void Save(const cv::Mat& bgr, const std::string& name);
+  void SaveDetections(const std::string& step, const PosedFrame& f);
+  void DrawOverviews();
+
+  const vision::Pipeline& pipeline_;
+  std::filesystem::path run_dir_, picture_dir_;
+  bool every_;
+  std::optional<PosedFrame> parts_frame_, box_frame_;
+  int frame_count_ = 0;
+  std::vector<std::string> written_;
+};
+
+}  // namespace kittwin::bench
