@@ -57,11 +57,11 @@ KittingTask::KittingTask(const CellDescription& cell, const StrategyParams& para
 }
 
 double KittingTask::AboveToolZ(double top_z) const {
-  return top_z + reach_open_ + p_.approach_height_m;
+  return top_z + reach_open_ + p_.hand.approach_height_m;
 }
 
 double KittingTask::GraspToolZ(double support_z) const {
-  return support_z + reach_close_ + p_.fingertip_clearance_m;
+  return support_z + reach_close_ + p_.hand.fingertip_clearance_m;
 }
 
 double KittingTask::CurrentYaw() {
@@ -80,7 +80,7 @@ PosedFrame KittingTask::Look(const std::string& step) {
 std::optional<Blob> KittingTask::Nearest(const std::vector<Blob>& blobs,
                                          const Eigen::Vector2d& p) const {
   std::optional<Blob> best;
-  double best_d = p_.search_radius_m;
+  double best_d = p_.look.search_radius_m;
   for (const Blob& b : blobs) {
     const double d = (b.centroid_W - p).norm();
     if (d <= best_d) {
@@ -109,7 +109,8 @@ bool KittingTask::Escape(AttemptReport* a) {
   // line only, then restored.
   const Pose X_WF = cell_.X_WR * hw_.arm->GetState().X_BF;
   const Pose X_WT = X_WF * cell_.X_FT;
-  const double up_z = std::max(X_WT.translation().z(), cell_.table_top_z() + p_.transit_height_m);
+  const double up_z =
+      std::max(X_WT.translation().z(), cell_.table_top_z() + p_.moves.transit_height_m);
   if (up_z - X_WT.translation().z() < 1e-3) return false;
   const Eigen::Vector3d p(X_WT.translation().x(), X_WT.translation().y(), up_z);
   const MotionPlan plan =
@@ -133,14 +134,14 @@ MotionPlan KittingTask::PlanLineSceneAside(const robot::JointVector& q, const Po
 KittingTask::Move KittingTask::MoveFree(const Pose& X_WF, AttemptReport* a,
                                         const std::string& stage) {
   robot::JointVector q = hw_.arm->GetState().q;
-  const int tries = 1 + (p_.check_trajectories ? p_.max_replans : 0);
+  const int tries = 1 + (p_.moves.check_trajectories ? p_.moves.max_replans : 0);
   MotionPlan last;
   bool escaped = false;
   for (int k = 0; k < tries; ++k) {
     MotionPlan plan = motion_.PlanTo(q, X_WF, planner_rng_.Next());
     ++a->plans;
     if (k > 0) ++a->replans;
-    if (plan.outcome == PlanOutcome::kInvalidStart && p_.escape_up && !escaped) {
+    if (plan.outcome == PlanOutcome::kInvalidStart && p_.moves.escape_up && !escaped) {
       escaped = true;
       if (Escape(a)) {
         q = hw_.arm->GetState().q;
@@ -148,7 +149,7 @@ KittingTask::Move KittingTask::MoveFree(const Pose& X_WF, AttemptReport* a,
         ++a->plans;
       }
     }
-    if (plan.ok() && p_.check_trajectories && !motion_.Check(plan.trajectory)) {
+    if (plan.ok() && p_.moves.check_trajectories && !motion_.Check(plan.trajectory)) {
       plan.outcome = PlanOutcome::kNoPath;
       plan.message = "the trajectory failed the re-check";
     }
@@ -168,7 +169,7 @@ KittingTask::Move KittingTask::MoveLine(const Pose& X_WF, AttemptReport* a,
   // A line is checked densely as it is made; the re-check is for sampled plans (MoveFree).
   MotionPlan plan = motion_.PlanLine(q, X_WF);
   ++a->plans;
-  if (plan.outcome == PlanOutcome::kInvalidStart && p_.escape_up) {
+  if (plan.outcome == PlanOutcome::kInvalidStart && p_.moves.escape_up) {
     // Going up from a start in collision (lifting off a part): the same escape, if it is up.
     const Pose X_now = cell_.X_WR * hw_.arm->GetState().X_BF;
     const Eigen::Vector3d d = X_WF.translation() - X_now.translation();
@@ -188,10 +189,11 @@ KittingTask::Move KittingTask::MoveLine(const Pose& X_WF, AttemptReport* a,
 }
 
 bool KittingTask::Close() {
-  hw_.gripper->Command(static_cast<uint8_t>(p_.close_position), static_cast<uint8_t>(p_.grip_speed),
-                       static_cast<uint8_t>(p_.grip_force));
+  hw_.gripper->Command(static_cast<uint8_t>(p_.hand.close_position),
+                       static_cast<uint8_t>(p_.hand.grip_speed),
+                       static_cast<uint8_t>(p_.hand.grip_force));
   hw_.gripper->WaitForMotion(3.0);
-  if (p_.settle_s > 0) hw_.clock->Sleep(p_.settle_s);
+  if (p_.hand.settle_s > 0) hw_.clock->Sleep(p_.hand.settle_s);
   const hw::GripperStatus st = hw_.gripper->GetStatus();
   KITTWIN_LOG(kDebug, "closed from " << opening_ << ": gSTA " << int(st.gSTA) << " gDT "
                                      << int(st.gDT[0]) << int(st.gDT[1]) << int(st.gDT[2])
@@ -203,11 +205,12 @@ bool KittingTask::Close() {
 }
 
 double KittingTask::PredictReleaseRaise(const Eigen::Vector2d& xy, double yaw, double z,
-                                       double max) {
+                                        double max) {
   // Only the placed parts: the descent's other obstacles (the box, the table's parts) are far
   // from a hand over its pocket, and the part it will hold is by design inside its outline.
   motion_.SetObstacles(in_box_);
-  motion_.SetFingerPosition(std::max(p_.open_position, last_contact_ - p_.box_release_margin));
+  motion_.SetFingerPosition(
+      std::max(p_.hand.open_position, last_contact_ - p_.hand.box_release_margin));
   double raise = 0.0;
   for (; raise <= max + 1e-9; raise += 0.002) {
     if (motion_.IsFree(FlangeForTool({xy.x(), xy.y(), z + raise}, yaw, cell_.X_FT))) break;
@@ -231,8 +234,8 @@ KittingTask::Move KittingTask::Insert(const Eigen::Vector2d& xy, double yaw, dou
   const robot::JointVector q = hw_.arm->GetState().q;
   const double now_z = (cell_.X_WR * hw_.arm->GetState().X_BF * cell_.X_FT).translation().z();
   MotionPlan in;
-  const double deepest = std::max(p_.insert_depth_m, depth_m - 0.002);
-  double in_z = plate_z - std::min(p_.insert_depth_m + std::max(0.0, extra_m), deepest);
+  const double deepest = std::max(p_.place.insert_depth_m, depth_m - 0.002);
+  double in_z = plate_z - std::min(p_.place.insert_depth_m + std::max(0.0, extra_m), deepest);
   for (; in_z < now_z - 1e-3; in_z += 0.002) {
     ++a->plans;
     in = motion_.PlanLine(q, FlangeForTool({xy.x(), xy.y(), in_z}, yaw, cell_.X_FT));
@@ -246,7 +249,7 @@ KittingTask::Move KittingTask::Insert(const Eigen::Vector2d& xy, double yaw, dou
 }
 
 bool KittingTask::StillHolding(AttemptReport& a, const std::string& stage) {
-  if (!p_.check_hold) return true;
+  if (!p_.hand.check_hold) return true;
   const hw::GripperStatus st = hw_.gripper->GetStatus();
   if (st.FingersInContact() >= 2) return true;
   KITTWIN_LOG(kDebug, "after " << stage << ": gDT " << int(st.gDT[0]) << int(st.gDT[1])
@@ -260,20 +263,20 @@ bool KittingTask::StillHolding(AttemptReport& a, const std::string& stage) {
 }
 
 int KittingTask::BoxReleasePosition() const {
-  return std::max(p_.open_position, contact_position_ - p_.box_release_margin);
+  return std::max(p_.hand.open_position, contact_position_ - p_.hand.box_release_margin);
 }
 
 void KittingTask::SetOpening(int position) {
   opening_ = position;
   reach_open_ = motion_.FingerReach(position, position);
-  reach_close_ = motion_.FingerReach(position, p_.close_position);
+  reach_close_ = motion_.FingerReach(position, p_.hand.close_position);
   motion_.SetFingerPosition(position);
 }
 
 bool KittingTask::ChooseOpening(int obj, const Blob& target, double support_z,
                                 const Eigen::Vector2d& xy, double* yaw) {
-  if (!p_.preshape_fingers) {
-    SetOpening(p_.open_position);
+  if (!p_.hand.preshape_fingers) {
+    SetOpening(p_.hand.open_position);
     return true;
   }
   // The target is an obstacle too: an opening whose fingers would touch it is too narrow.
@@ -282,9 +285,9 @@ bool KittingTask::ChooseOpening(int obj, const Blob& target, double support_z,
   // neighbours that way, turned from it by preshape_turn_step_rad, 2 steps, ... up to
   // preshape_max_turn_rad (a grasp a little off the axis is better than none).
   std::vector<double> turns = {0.0};
-  if (p_.preshape_turn_step_rad > 0) {
-    for (double t = p_.preshape_turn_step_rad; t <= p_.preshape_max_turn_rad + 1e-9;
-         t += p_.preshape_turn_step_rad) {
+  if (p_.hand.preshape_turn_step_rad > 0) {
+    for (double t = p_.hand.preshape_turn_step_rad; t <= p_.hand.preshape_max_turn_rad + 1e-9;
+         t += p_.hand.preshape_turn_step_rad) {
       turns.push_back(t);
       turns.push_back(-t);
     }
@@ -294,9 +297,9 @@ bool KittingTask::ChooseOpening(int obj, const Blob& target, double support_z,
   double chosen_turn = 0.0;
   for (double turn : turns) {
     const double yaws[2] = {axis_yaw + turn, axis_yaw + turn + M_PI};
-    for (int p = p_.open_position;
-         p <= std::max(p_.open_position, p_.approach_position) && chosen < 0;
-         p += p_.preshape_step) {
+    for (int p = p_.hand.open_position;
+         p <= std::max(p_.hand.open_position, p_.hand.approach_position) && chosen < 0;
+         p += p_.hand.preshape_step) {
       SetOpening(p);
       for (double y : yaws) {
         if (motion_.IsFree(FlangeForTool({xy.x(), xy.y(), GraspToolZ(support_z)}, y, cell_.X_FT)) &&
@@ -316,7 +319,7 @@ bool KittingTask::ChooseOpening(int obj, const Blob& target, double support_z,
                                              << chosen_turn * 180 / M_PI
                                              << " deg off the principal axis");
   // Nothing fits: open wide and let the planner say why.
-  SetOpening(chosen >= 0 ? chosen : p_.open_position);
+  SetOpening(chosen >= 0 ? chosen : p_.hand.open_position);
   return chosen >= 0;
 }
 
@@ -327,15 +330,15 @@ void KittingTask::Open(bool in_box) {
   int open = opening_;
   if (contact_position_ >= 0) {
     const Pose X_WF = cell_.X_WR * hw_.arm->GetState().X_BF;
-    const bool narrow = in_box && p_.placed_as_obstacles;
-    const int just_free = narrow
-                              ? BoxReleasePosition()
-                              : std::max(p_.open_position, contact_position_ - p_.release_margin);
+    const bool narrow = in_box && p_.obstacles.placed_as_obstacles;
+    const int just_free =
+        narrow ? BoxReleasePosition()
+               : std::max(p_.hand.open_position, contact_position_ - p_.hand.release_margin);
     const int widest = narrow ? just_free : std::min(open, just_free);
     narrow_release_ = narrow_release_ || narrow;
     open = widest;  // nothing free: the widest, and the next move's start check says why
     bool free = false;
-    for (int o = widest; o <= contact_position_ - p_.release_margin / 3; o += 10) {
+    for (int o = widest; o <= contact_position_ - p_.hand.release_margin / 3; o += 10) {
       motion_.SetFingerPosition(o);
       if (motion_.IsFree(X_WF)) {
         open = o;
@@ -349,10 +352,10 @@ void KittingTask::Open(bool in_box) {
   }
   motion_.SetFingerPosition(open);
   hand_position_ = open;
-  hw_.gripper->Command(static_cast<uint8_t>(open), static_cast<uint8_t>(p_.grip_speed),
-                       static_cast<uint8_t>(p_.grip_force));
+  hw_.gripper->Command(static_cast<uint8_t>(open), static_cast<uint8_t>(p_.hand.grip_speed),
+                       static_cast<uint8_t>(p_.hand.grip_force));
   hw_.gripper->WaitForMotion(3.0);
-  if (p_.settle_s > 0) hw_.clock->Sleep(p_.settle_s);
+  if (p_.hand.settle_s > 0) hw_.clock->Sleep(p_.hand.settle_s);
 }
 
 void KittingTask::SetObstacles(int skip_object, std::optional<PerceivedObstacle> extra) {
@@ -361,7 +364,7 @@ void KittingTask::SetObstacles(int skip_object, std::optional<PerceivedObstacle>
   const double table_z = cell_.table_top_z();
   std::vector<PerceivedObstacle> obs;
   if (extra) obs.push_back(*extra);
-  if (p_.placed_as_obstacles && !hide_in_box_)
+  if (p_.obstacles.placed_as_obstacles && !hide_in_box_)
     obs.insert(obs.end(), in_box_.begin(), in_box_.end());
   for (size_t i = 0; i < report_.objects.size(); ++i) {
     if (static_cast<int>(i) == skip_object || placed_[i]) continue;
@@ -382,9 +385,9 @@ void KittingTask::SetObstacles(int skip_object, std::optional<PerceivedObstacle>
 }
 
 hw::GripperMode KittingTask::BaseMode() const {
-  return p_.gripper_mode == "pinch"  ? hw::GripperMode::kPinch
-         : p_.gripper_mode == "wide" ? hw::GripperMode::kWide
-                                     : hw::GripperMode::kBasic;
+  return p_.hand.gripper_mode == "pinch"  ? hw::GripperMode::kPinch
+         : p_.hand.gripper_mode == "wide" ? hw::GripperMode::kWide
+                                          : hw::GripperMode::kBasic;
 }
 
 void KittingTask::UseMode(hw::GripperMode mode) {
@@ -394,7 +397,7 @@ void KittingTask::UseMode(hw::GripperMode mode) {
   hw_.gripper->SetMode(mode);
   motion_.SetFingerMode(static_cast<robot::GripperMode>(mode));
   SetOpening(opening_);  // the reaches of the same opening in the new mode
-  if (!first && p_.mode_change_s > 0) hw_.clock->Sleep(p_.mode_change_s);
+  if (!first && p_.hand.mode_change_s > 0) hw_.clock->Sleep(p_.hand.mode_change_s);
 }
 
 void KittingTask::Attempt(int obj, AttemptReport& a) {
@@ -425,11 +428,11 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
   SetObstacles(obj);
   Pose X_look;
   std::optional<Blob> b;
-  for (int k = 0; k <= p_.max_relooks && !b; ++k) {
+  for (int k = 0; k <= p_.look.max_relooks && !b; ++k) {
     const double yaw = look_yaw + (k == 0 ? 0.0 : (k % 2 == 1 ? 1 : -1) * M_PI / 2);
     X_look = FlangeForCamera(
-        {a.object_centroid_W.x(), a.object_centroid_W.y(), table_z + p_.close_look_height_m}, yaw,
-        cell_.X_FC);
+        {a.object_centroid_W.x(), a.object_centroid_W.y(), table_z + p_.look.close_look_height_m},
+        yaw, cell_.X_FC);
     if (MoveFree(X_look, &a, "look_object") != Move::kOk) return;
     const std::vector<Blob> close = perception_.Objects(Look("close_object"));
     b = Nearest(close, a.object_centroid_W);
@@ -438,7 +441,7 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
                                                   << "): blob at " << c.centroid_W.transpose()
                                                   << " top " << c.top_z_W);
     }
-    if (!b && k < p_.max_relooks) {
+    if (!b && k < p_.look.max_relooks) {
       KITTWIN_LOG(kDebug, "object " << obj << " not seen; looking again turned");
     }
   }
@@ -455,13 +458,13 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
   // part stands on when grasping.
   Eigen::Vector2d grasp_xy = b->centroid_W;
   const std::optional<double> axis = perception_.PrincipalAngle(*b);
-  double yaw_g = GraspYaw(axis, p_.closing_axis, look_yaw);
+  double yaw_g = GraspYaw(axis, p_.hand.closing_axis, look_yaw);
   // The grasp's mode: pinch for a part seen narrower than pinch_below_width_m across its axis.
-  if (p_.pinch_below_width_m > 0) {
+  if (p_.hand.pinch_below_width_m > 0) {
     const double width = WidthAcross(b->outline_W, axis.value_or(0.0));
-    const bool pinch = !b->outline_W.empty() && width < p_.pinch_below_width_m;
+    const bool pinch = !b->outline_W.empty() && width < p_.hand.pinch_below_width_m;
     KITTWIN_LOG(kDebug, "object " << obj << " is " << width * 1e3 << " mm across its axis: "
-                                  << (pinch ? "pinch" : p_.gripper_mode) << " mode");
+                                  << (pinch ? "pinch" : p_.hand.gripper_mode) << " mode");
     UseMode(pinch ? hw::GripperMode::kPinch : BaseMode());
   }
   const double height = std::max(0.002, b->step_m);
@@ -470,7 +473,7 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
   double grasp_z = 0.0;                       // the tool point's height in the last grasp
   Eigen::Vector2d shift = Eigen::Vector2d::Zero();
   Blob last = *b;
-  const int final_at = p_.regrasp_until_settled ? p_.max_grasps : 2;
+  const int final_at = p_.grasp.regrasp_until_settled ? p_.grasp.max_grasps : 2;
   if (observer_) observer_->OnEvent(TaskEvent::kBeforeFirstGrasp, a);
   auto descend_and_close = [&](const Blob& target, bool* held) -> Move {
     const int before = opening_;
@@ -524,15 +527,16 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
     }
     const Eigen::Vector2d moved = again->centroid_W - seen_xy;  // by this grasp and release
     a.slip_measured_W = moved;
-    const bool settled = moved.norm() <= p_.regrasp_threshold_m;
+    const bool settled = moved.norm() <= p_.grasp.regrasp_threshold_m;
     drift.setZero();
     drift_turn = 0.0;
-    if (p_.regrasp_until_settled && p_.grasp_drift_fraction > 0 && prev_look && !settled) {
-      drift = p_.grasp_drift_fraction * moved;
+    if (p_.grasp.regrasp_until_settled && p_.grasp.grasp_drift_fraction > 0 && prev_look &&
+        !settled) {
+      drift = p_.grasp.grasp_drift_fraction * moved;
       // Two views of the same part a few degrees apart: ICP from the identity (a larger answer
       // is a symmetry of its outline, not a turn).
       const double turned = perception_.HoleRotation(*prev_look, *again, false);
-      if (std::abs(turned) < kMaxDriftTurn) drift_turn = p_.grasp_drift_fraction * turned;
+      if (std::abs(turned) < kMaxDriftTurn) drift_turn = p_.grasp.grasp_drift_fraction * turned;
     }
     prev_look = *again;
     seen_xy = again->centroid_W;
@@ -544,7 +548,7 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
     KITTWIN_LOG(kDebug, "release moved object " << obj << " by " << moved.norm() * 1000
                                                 << " mm; it is " << shift.norm() * 1000
                                                 << " mm from the grasp centre");
-    if (!p_.regrasp_until_settled || settled || a.grasps + 1 >= final_at) {
+    if (!p_.grasp.regrasp_until_settled || settled || a.grasps + 1 >= final_at) {
       break;
     }
   }
@@ -559,16 +563,19 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
   // from the tool point. Where the release over the pocket would have to be raised (its closed
   // fingers meet a placed part lower down; the part would then fall onto the rim), the part is
   // grasped that much higher instead (max_grasp_raise_m), so that it is let go low.
-  if (p_.max_grasp_raise_m > 0 && p_.placed_as_obstacles && !in_box_.empty() &&
+  if (p_.grasp.max_grasp_raise_m > 0 && p_.obstacles.placed_as_obstacles && !in_box_.empty() &&
       last_contact_ >= 0) {
-    const double rot = perception_.HoleRotation(last, overview_hole, p_.robust_icp) - drift_turn;
+    const double rot =
+        perception_.HoleRotation(last, overview_hole, p_.look.robust_icp) - drift_turn;
     const double yaw_p = yaw_g + rot;
     const Eigen::Vector2d xy = overview_hole.centroid_W - CarriedOffset(shift, yaw_g, yaw_p);
-    const double z = overview_hole.top_z_W + p_.release_gap_m + GraspToolZ(support_z) -
-                     (top_z - height);
-    const double need = PredictReleaseRaise(xy, yaw_p, z, p_.max_release_raise_m);
-    const double room = top_z - support_z - p_.fingertip_clearance_m - p_.raised_grasp_hold_m;
-    const double raise = std::clamp(std::min(need, p_.max_grasp_raise_m), 0.0, std::max(0.0, room));
+    const double z =
+        overview_hole.top_z_W + p_.place.release_gap_m + GraspToolZ(support_z) - (top_z - height);
+    const double need = PredictReleaseRaise(xy, yaw_p, z, p_.place.max_release_raise_m);
+    const double room =
+        top_z - support_z - p_.hand.fingertip_clearance_m - p_.grasp.raised_grasp_hold_m;
+    const double raise =
+        std::clamp(std::min(need, p_.grasp.max_grasp_raise_m), 0.0, std::max(0.0, room));
     if (need > 0) {
       KITTWIN_LOG(kDebug, "object " << obj << ": its release would be raised " << need * 1000
                                     << " mm beside the placed parts; grasped " << raise * 1000
@@ -596,7 +603,7 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
   }
   placed_[obj] = true;  // no longer an obstacle where it lay
   SetObstacles(-1);
-  const double transit_z = std::max(table_z + p_.transit_height_m, AboveToolZ(top_z));
+  const double transit_z = std::max(table_z + p_.moves.transit_height_m, AboveToolZ(top_z));
   if (MoveLine(FlangeForTool({grasp_xy.x(), grasp_xy.y(), transit_z}, yaw_g, cell_.X_FT), &a,
                "lift") != Move::kOk) {
     return;
@@ -606,7 +613,7 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
   // 4. Close look above the matched hole, ICP for the rotation, the shift carried along.
   const Pose X_hole_look =
       FlangeForCamera({overview_hole.centroid_W.x(), overview_hole.centroid_W.y(),
-                       table_z + p_.close_look_height_m},
+                       table_z + p_.look.close_look_height_m},
                       yaw_g, cell_.X_FC);
   if (MoveFree(X_hole_look, &a, "look_hole") != Move::kOk) return;
   Blob hole = overview_hole;
@@ -615,7 +622,7 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
     hole = *h;
   }
   if (!StillHolding(a, "carry")) return;
-  const double rotation = perception_.HoleRotation(last, hole, p_.robust_icp) - drift_turn;
+  const double rotation = perception_.HoleRotation(last, hole, p_.look.robust_icp) - drift_turn;
   a.place_rotation_rad = rotation;
   KITTWIN_LOG(kDebug, "ICP: object " << obj << " turns " << rotation * 180 / M_PI << " deg");
   const double yaw_p = yaw_g + rotation;
@@ -623,19 +630,19 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
   Eigen::Vector2d target = hole.centroid_W - carried;
   a.place_aim_W = hole.centroid_W;
   const double tool_above_bottom = grasp_z - (last.top_z_W - height);
-  double release_z = hole.top_z_W + p_.release_gap_m + tool_above_bottom;
+  double release_z = hole.top_z_W + p_.place.release_gap_m + tool_above_bottom;
 
   // 5. Place, release, retreat; with the closed loop, look at the result and correct it.
   auto place = [&](double yaw, const Eigen::Vector2d& xy, double z) -> Move {
     a.place_target_W = xy;
     // The planner's hand, which kept the opening it grasped from, is as open as the release
     // will be: the fingers must clear the parts placed around the pocket there.
-    if (p_.placed_as_obstacles && contact_position_ >= 0) {
+    if (p_.obstacles.placed_as_obstacles && contact_position_ >= 0) {
       motion_.SetFingerPosition(BoxReleasePosition());
     }
-    if (Move m =
-            MoveFree(FlangeForTool({xy.x(), xy.y(), z + p_.approach_height_m}, yaw, cell_.X_FT), &a,
-                     "approach_hole");
+    if (Move m = MoveFree(
+            FlangeForTool({xy.x(), xy.y(), z + p_.hand.approach_height_m}, yaw, cell_.X_FT), &a,
+            "approach_hole");
         m != Move::kOk) {
       return m;
     }
@@ -658,21 +665,22 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
       return m;
     };
     MotionPlan down;
-    if (p_.max_release_raise_m <= 0 && !in_box_.empty()) {
+    if (p_.place.max_release_raise_m <= 0 && !in_box_.empty()) {
       down = plan_past_placed();
     } else {
       for (double raise = 0.0;; raise += kReleaseRaiseStep) {
         down = plan_down(raise);
         if (down.ok() || in_box_.empty() ||
-            raise + kReleaseRaiseStep > p_.max_release_raise_m + 1e-9)
+            raise + kReleaseRaiseStep > p_.place.max_release_raise_m + 1e-9)
           break;
         KITTWIN_LOG(kDebug, "descend to " << (z + raise) << " m: " << down.message
                                           << "; letting go higher");
       }
       // No height clears the placed parts (they are perceived with the planner's margin, and
       // the closed fingers wrap the held part): descend past them rather than give up.
-      if (!down.ok() && !in_box_.empty() && p_.release_past_placed) {
-        KITTWIN_LOG(kDebug, "descend to " << z << " m: no height up to " << p_.max_release_raise_m
+      if (!down.ok() && !in_box_.empty() && p_.place.release_past_placed) {
+        KITTWIN_LOG(kDebug, "descend to " << z << " m: no height up to "
+                                          << p_.place.max_release_raise_m
                                           << " m clears the placed parts; past them");
         down = plan_past_placed();
       }
@@ -688,11 +696,11 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
     // Let go of it in the planner's scene first: Open() looks for the widest opening whose
     // fingers clear the neighbours, and the part (by design touching the box) is not a finger.
     motion_.SetHeld(std::nullopt, Pose::Identity());
-    if (p_.insert_depth_m > 0) {
+    if (p_.place.insert_depth_m > 0) {
       // How much higher than fingertip_clearance_m over its bottom the fingers hold the part.
-      const double extra = z - hole.top_z_W - p_.release_gap_m - reach_close_ -
-                           p_.fingertip_clearance_m;
-      if (Move m = Insert(xy, yaw, z - p_.release_gap_m, extra, std::abs(hole.step_m), &a);
+      const double extra =
+          z - hole.top_z_W - p_.place.release_gap_m - reach_close_ - p_.hand.fingertip_clearance_m;
+      if (Move m = Insert(xy, yaw, z - p_.place.release_gap_m, extra, std::abs(hole.step_m), &a);
           m != Move::kOk) {
         return m;
       }
@@ -700,8 +708,8 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
     if (observer_) observer_->OnEvent(TaskEvent::kBeforeRelease, a);
     Open(/*in_box=*/true);
     if (observer_) observer_->OnEvent(TaskEvent::kReleased, a);
-    return MoveLine(FlangeForTool({xy.x(), xy.y(), z + p_.approach_height_m}, yaw, cell_.X_FT), &a,
-                    "retreat");
+    return MoveLine(FlangeForTool({xy.x(), xy.y(), z + p_.hand.approach_height_m}, yaw, cell_.X_FT),
+                    &a, "retreat");
   };
   if (place(yaw_p, target, release_z) != Move::kOk) return;
   // Where the part stands now, as far as the camera knows: the last check's blob, else the
@@ -709,7 +717,7 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
   std::optional<PerceivedObstacle> in_box;
   auto stands = [&](const std::vector<Eigen::Vector2d>& outline, double z_min, double z_max) {
     in_box = PerceivedObstacle{"placed_" + std::to_string(obj), outline, z_min, z_max,
-                               p_.placed_margin_m};
+                               p_.obstacles.placed_margin_m};
   };
   auto in_its_hole = [&] {
     const double proud_z = hole.top_z_W - std::abs(hole.step_m) + height;
@@ -717,12 +725,12 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
   };
   in_its_hole();
 
-  if (p_.closed_loop_place) {
+  if (p_.place.closed_loop_place) {
     double yaw = yaw_p;
-    for (int c = 0; c < p_.max_place_corrections; ++c) {
-      if (MoveFree(FlangeForCamera(
-                       {hole.centroid_W.x(), hole.centroid_W.y(), table_z + p_.close_look_height_m},
-                       yaw, cell_.X_FC),
+    for (int c = 0; c < p_.place.max_place_corrections; ++c) {
+      if (MoveFree(FlangeForCamera({hole.centroid_W.x(), hole.centroid_W.y(),
+                                    table_z + p_.look.close_look_height_m},
+                                   yaw, cell_.X_FC),
                    &a, "check_place") != Move::kOk) {
         return;
       }
@@ -734,35 +742,37 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
         break;  // nothing stands out of the pocket
       }
       const Eigen::Vector2d err = hole.centroid_W - seen->centroid_W;
-      const double rot = perception_.HoleRotation(*seen, hole, p_.robust_icp);
+      const double rot = perception_.HoleRotation(*seen, hole, p_.look.robust_icp);
       // Seated: its top is sunk by the whole pocket depth, within seated_margin_m, below where
       // it would stand on the plate. The depth says so more surely than the outline of a part
       // inside its own pocket's rim (its centroid reads ~2 mm off even when it is in). A part
       // tipped into the pocket with one edge on the rim is sunk by only part of the depth.
       const double sunk = hole.top_z_W + height - seen->top_z_W;
-      const bool seated = p_.seated_check && sunk > std::abs(hole.step_m) - p_.seated_margin_m;
+      const bool seated =
+          p_.place.seated_check && sunk > std::abs(hole.step_m) - p_.place.seated_margin_m;
       KITTWIN_LOG(kDebug, "check place of object " << obj << ": off by " << err.norm() * 1000
                                                    << " mm, turned " << rot * 180 / M_PI
                                                    << " deg, sunk " << sunk * 1000 << " mm");
       if (seated) break;
-      if (err.norm() <= p_.place_tolerance_m && std::abs(rot) <= p_.place_angle_tolerance_rad)
+      if (err.norm() <= p_.place.place_tolerance_m &&
+          std::abs(rot) <= p_.place.place_angle_tolerance_rad)
         break;
       // Pick it up where it is (centred on what the camera sees) and put it down again.
       ++a.corrections;
       grasp_xy = seen->centroid_W;
       top_z = seen->top_z_W;
       support_z = seen->top_z_W - seen->step_m;  // the plate around the pocket
-      yaw_g = GraspYaw(perception_.PrincipalAngle(*seen), p_.closing_axis, yaw);
+      yaw_g = GraspYaw(perception_.PrincipalAngle(*seen), p_.hand.closing_axis, yaw);
       // The parts placed before stand around it: grasp it higher where the fingers would meet
       // them, or leave it where it is rather than knock them out of their pockets.
-      if (p_.placed_as_obstacles && !in_box_.empty()) {
+      if (p_.obstacles.placed_as_obstacles && !in_box_.empty()) {
         const double base_z = support_z;
         bool clear = false;
-        for (double raise = 0.0; raise <= p_.max_regrasp_raise_m + 1e-9;
+        for (double raise = 0.0; raise <= p_.place.max_regrasp_raise_m + 1e-9;
              raise += kReleaseRaiseStep) {
           support_z = base_z + raise;
           double yaw_try = yaw_g;
-          if (support_z + 2 * p_.fingertip_clearance_m > top_z) break;  // too little to hold
+          if (support_z + 2 * p_.hand.fingertip_clearance_m > top_z) break;  // too little to hold
           if (ChooseOpening(obj, *seen, support_z, grasp_xy, &yaw_try)) {
             clear = true;
             break;
@@ -785,13 +795,13 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
       in_box.reset();  // in the hand again
       const double above_bottom = grasp_z - (seen->top_z_W - height);
       if (MoveLine(FlangeForTool({grasp_xy.x(), grasp_xy.y(),
-                                  std::max(table_z + p_.transit_height_m, AboveToolZ(top_z))},
+                                  std::max(table_z + p_.moves.transit_height_m, AboveToolZ(top_z))},
                                  yaw_g, cell_.X_FT),
                    &a, "lift_correction") != Move::kOk) {
         return;
       }
       yaw = yaw_g + rot;
-      if (place(yaw, hole.centroid_W, hole.top_z_W + p_.release_gap_m + above_bottom) !=
+      if (place(yaw, hole.centroid_W, hole.top_z_W + p_.place.release_gap_m + above_bottom) !=
           Move::kOk) {
         return;
       }
@@ -808,7 +818,7 @@ TaskReport KittingTask::Run(Rng& rng, TaskObserver* observer) {
   report_ = TaskReport{};
   planner_rng_ = rng.Derive("planner");
   const double table_z = cell_.table_top_z();
-  SetOpening(p_.open_position);
+  SetOpening(p_.hand.open_position);
 
   if (!hw_.gripper->GetStatus().gACT && !hw_.gripper->Activate(5.0)) {
     throw RuntimeFailure("the gripper did not activate");
@@ -823,22 +833,24 @@ TaskReport KittingTask::Run(Rng& rng, TaskObserver* observer) {
     if (auto it = cell_.views.find(view); it != cell_.views.end()) {
       X_WF = it->second * cell_.X_FC.inverse();
     } else {
-      X_WF = FlangeForCamera({area.center().x(), area.center().y(), table_z + p_.overview_height_m},
-                             CurrentYaw(), cell_.X_FC);
+      X_WF = FlangeForCamera(
+          {area.center().x(), area.center().y(), table_z + p_.look.overview_height_m}, CurrentYaw(),
+          cell_.X_FC);
     }
     if (MoveFree(X_WF, a, step) != Move::kOk) return std::nullopt;
     return Look(step);
   };
   AttemptReport setup;
   std::optional<PosedFrame> parts =
-      overview(p_.parts_view, cell_.parts_area, "parts_overview", &setup);
+      overview(p_.look.parts_view, cell_.parts_area, "parts_overview", &setup);
   if (parts) report_.objects = perception_.Objects(*parts);
-  std::optional<PosedFrame> box = overview(p_.box_view, cell_.box_area, "box_overview", &setup);
+  std::optional<PosedFrame> box =
+      overview(p_.look.box_view, cell_.box_area, "box_overview", &setup);
   if (box) report_.holes = perception_.Holes(*box);
   if (!parts || !box) {
     KITTWIN_LOG(kWarn, "overview failed: " << setup.stage << ": " << setup.message);
   }
-  report_.matches = perception_.Match(report_.objects, report_.holes, p_.global_matching);
+  report_.matches = perception_.Match(report_.objects, report_.holes, p_.order.global_matching);
   report_.matches.resize(report_.objects.size(), -1);
   placed_.assign(report_.objects.size(), false);
   in_box_.clear();
@@ -854,14 +866,13 @@ TaskReport KittingTask::Run(Rng& rng, TaskObserver* observer) {
   // place_lowest_first: the parts that will stand out of the plate the least are placed first
   // (the perceived height less the matched pocket's depth), so that the fingers of a release
   // meet fewer tall neighbours.
-  if (p_.place_lowest_first) {
+  if (p_.order.place_lowest_first) {
     auto proud = [&](int obj) {
       const Blob& b = report_.objects[obj];
       const int h = report_.matches[obj];
       return b.step_m - (h >= 0 ? std::abs(report_.holes[h].step_m) : 0.0);
     };
-    std::stable_sort(order.begin(), order.end(),
-                     [&](int x, int y) { return proud(x) < proud(y); });
+    std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return proud(x) < proud(y); });
   }
   // defer_blocked_picks: the plans of an object's first try, once it was put off
   std::vector<std::optional<std::pair<int, int>>> deferred(order.size());
@@ -879,7 +890,7 @@ TaskReport KittingTask::Run(Rng& rng, TaskObserver* observer) {
     a.t_start_s = hw_.clock->Now();
     Attempt(a.object, a);
     // Dropped on the way (the hand's status says so): look for it where it was and try again.
-    for (int r = 0; r < p_.max_pick_retries && a.status == AttemptStatus::kGraspLost &&
+    for (int r = 0; r < p_.order.max_pick_retries && a.status == AttemptStatus::kGraspLost &&
                     (a.stage == "lift" || a.stage == "carry");
          ++r) {
       KITTWIN_LOG(kInfo, "object " << a.object << " was lost at " << a.stage << "; trying again");
@@ -894,7 +905,7 @@ TaskReport KittingTask::Run(Rng& rng, TaskObserver* observer) {
     }
     // No plan reached the part before the hand touched it (a neighbour on the table stands where
     // every grasp's fingers would be): try it again after the others, which may have cleared it.
-    if (p_.defer_blocked_picks && a.status == AttemptStatus::kPlanner && a.grasps == 0 &&
+    if (p_.order.defer_blocked_picks && a.status == AttemptStatus::kPlanner && a.grasps == 0 &&
         !deferred[a.object] && k + 1 < order.size()) {
       KITTWIN_LOG(kInfo, "object " << a.object << ": " << a.stage << " failed (" << a.message
                                    << "); trying it again after the others");

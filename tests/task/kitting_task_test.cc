@@ -188,8 +188,8 @@ TEST(KittingTask, PlacedPartsAreObstaclesAndTheBoxReleaseIsNarrow) {
   EXPECT_EQ(f.motion.obstacle_names.count("placed_" + std::to_string(r.attempts.back().object)),
             0u);
   const StrategyParams p = StrategyParams::FromParamSet("improved", {});
-  const int narrow = f.gripper.contact_position - p.box_release_margin;
-  EXPECT_LT(p.box_release_margin, p.release_margin);
+  const int narrow = f.gripper.contact_position - p.hand.box_release_margin;
+  EXPECT_LT(p.hand.box_release_margin, p.hand.release_margin);
   // One release over a pocket per attempt (the fake places exactly, so no corrections).
   EXPECT_EQ(std::count(f.gripper.commands.begin(), f.gripper.commands.end(), narrow), 3);
 

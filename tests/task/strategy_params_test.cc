@@ -10,44 +10,44 @@ namespace {
 TEST(StrategyParams, PaperHasEveryImprovementOff) {
   const StrategyParams p = StrategyParams::FromParamSet("paper", ParamSet("s"));
   EXPECT_EQ(p.name, "paper");
-  EXPECT_FALSE(p.global_matching);
-  EXPECT_FALSE(p.robust_icp);
-  EXPECT_FALSE(p.regrasp_until_settled);
-  EXPECT_FALSE(p.check_trajectories);
-  EXPECT_FALSE(p.closed_loop_place);
-  EXPECT_EQ(p.max_grasps, 2);
-  EXPECT_EQ(p.max_replans, 0);
-  EXPECT_FALSE(p.placed_as_obstacles);
-  EXPECT_FALSE(p.check_hold);
-  EXPECT_EQ(p.max_pick_retries, 0);
-  EXPECT_EQ(p.max_release_raise_m, 0.0);
-  EXPECT_FALSE(p.release_past_placed);
-  EXPECT_EQ(p.insert_depth_m, 0.0);
-  EXPECT_EQ(p.box_release_margin, p.release_margin);
+  EXPECT_FALSE(p.order.global_matching);
+  EXPECT_FALSE(p.look.robust_icp);
+  EXPECT_FALSE(p.grasp.regrasp_until_settled);
+  EXPECT_FALSE(p.moves.check_trajectories);
+  EXPECT_FALSE(p.place.closed_loop_place);
+  EXPECT_EQ(p.grasp.max_grasps, 2);
+  EXPECT_EQ(p.moves.max_replans, 0);
+  EXPECT_FALSE(p.obstacles.placed_as_obstacles);
+  EXPECT_FALSE(p.hand.check_hold);
+  EXPECT_EQ(p.order.max_pick_retries, 0);
+  EXPECT_EQ(p.place.max_release_raise_m, 0.0);
+  EXPECT_FALSE(p.place.release_past_placed);
+  EXPECT_EQ(p.place.insert_depth_m, 0.0);
+  EXPECT_EQ(p.hand.box_release_margin, p.hand.release_margin);
 }
 
 TEST(StrategyParams, ImprovedHasEveryImprovementOnAndEachSwitchesAlone) {
   StrategyParams p = StrategyParams::FromParamSet("improved", ParamSet("s"));
-  EXPECT_TRUE(p.global_matching && p.robust_icp && p.regrasp_until_settled &&
-              p.check_trajectories && p.closed_loop_place && p.placed_as_obstacles && p.check_hold &&
-              p.release_past_placed);
-  EXPECT_GT(p.max_pick_retries, 0);
-  EXPECT_GT(p.insert_depth_m, 0.0);
-  EXPECT_LT(p.box_release_margin, p.release_margin);
+  EXPECT_TRUE(p.order.global_matching && p.look.robust_icp && p.grasp.regrasp_until_settled &&
+              p.moves.check_trajectories && p.place.closed_loop_place &&
+              p.obstacles.placed_as_obstacles && p.hand.check_hold && p.place.release_past_placed);
+  EXPECT_GT(p.order.max_pick_retries, 0);
+  EXPECT_GT(p.place.insert_depth_m, 0.0);
+  EXPECT_LT(p.hand.box_release_margin, p.hand.release_margin);
   ParamSet only_icp("scene.yaml: strategy");
   only_icp.Set("robust_icp", "true");
   p = StrategyParams::FromParamSet("paper", only_icp);
-  EXPECT_TRUE(p.robust_icp);
-  EXPECT_FALSE(p.global_matching);
+  EXPECT_TRUE(p.look.robust_icp);
+  EXPECT_FALSE(p.order.global_matching);
   ParamSet no_loop("s");
   no_loop.Set("closed_loop_place", "false");
   no_loop.Set("close_look_height_m", "0.7");
   p = StrategyParams::FromParamSet("improved", no_loop);
-  EXPECT_FALSE(p.closed_loop_place);
-  EXPECT_DOUBLE_EQ(p.close_look_height_m, 0.7);
+  EXPECT_FALSE(p.place.closed_loop_place);
+  EXPECT_DOUBLE_EQ(p.look.close_look_height_m, 0.7);
   ParamSet view("s");
   view.Set("parts_view", "parts_top");
-  EXPECT_EQ(StrategyParams::FromParamSet("paper", view).parts_view, "parts_top");
+  EXPECT_EQ(StrategyParams::FromParamSet("paper", view).look.parts_view, "parts_top");
 }
 
 // FromParamSet(strategy, p) throws an InputError whose message names `key`.
@@ -78,7 +78,7 @@ TEST(StrategyParams, BadInputNamesTheKey) {
   deep.Set("insert_depth_m", "0.007");
   ExpectErrorNaming("improved", deep, "insert_depth_m");
   deep.Set("fingertip_clearance_m", "0.01");
-  EXPECT_DOUBLE_EQ(StrategyParams::FromParamSet("improved", deep).insert_depth_m, 0.007);
+  EXPECT_DOUBLE_EQ(StrategyParams::FromParamSet("improved", deep).place.insert_depth_m, 0.007);
 }
 
 }  // namespace
@@ -94,12 +94,12 @@ TEST(StrategyParams, KeysUnderAStrategysNameApplyToItAlone) {
   p.Set("close_look_height_m", "0.62");
   const StrategyParams paper = StrategyParams::FromParamSet("paper", p);
   const StrategyParams improved = StrategyParams::FromParamSet("improved", p);
-  EXPECT_FALSE(paper.global_matching);
-  EXPECT_TRUE(improved.global_matching);
-  EXPECT_EQ(improved.max_replans, 7);
-  EXPECT_EQ(paper.max_replans, 0);
-  EXPECT_DOUBLE_EQ(paper.close_look_height_m, 0.62);
-  EXPECT_DOUBLE_EQ(improved.close_look_height_m, 0.62);
+  EXPECT_FALSE(paper.order.global_matching);
+  EXPECT_TRUE(improved.order.global_matching);
+  EXPECT_EQ(improved.moves.max_replans, 7);
+  EXPECT_EQ(paper.moves.max_replans, 0);
+  EXPECT_DOUBLE_EQ(paper.look.close_look_height_m, 0.62);
+  EXPECT_DOUBLE_EQ(improved.look.close_look_height_m, 0.62);
   ParamSet typo("s");
   typo.Set("improved.robust_icq", "true");
   EXPECT_THROW(StrategyParams::FromParamSet("paper", typo), InputError);  // checked anyway
