@@ -4,9 +4,14 @@
 // .. 255 closed); heights in W z (m).
 #pragma once
 
+#include <Eigen/Core>
+#include <optional>
 #include <string>
 
 #include "common/params.h"
+#include "hw/gripper.h"
+#include "task/obstacles.h"
+#include "task/task_ports.h"
 
 namespace kittwin::task {
 
@@ -39,6 +44,67 @@ struct HandParams {
   /// Declared keys: the field names. `improved`: preshape with turns, pinch below 50 mm, the
   /// narrow box release (25 counts), check_hold.
   static HandParams Read(const ParamSet& p, bool improved);
+};
+
+class Hand {
+ public:
+  Hand(const TaskPorts& ports, Obstacles& obstacles, const HandParams& p);
+
+  /// The finger position the hand opens to from now on, and the reaches that go with it.
+  void SetOpening(int position);
+  /// Preshape (improved): the widest opening, and finger A's side (*yaw or *yaw + pi), whose
+  /// grasp and approach poses above `target` are free with the target itself an obstacle.
+  /// True when an opening (and finger side) clears the perceived scene (or preshape is off).
+  bool ChooseOpening(int obj, const Blob& target, double support_z, const Eigen::Vector2d& xy,
+                     double* yaw);
+  /// Opens the hand. `in_box`: letting go of a part over its pocket, where the parts placed
+  /// before stand close around and the fingers' sweep (not only where they end) may reach them:
+  /// only box_release_margin counts beyond the contact, when placed_as_obstacles is on.
+  void Open(bool in_box = false);
+  /// Closes on the part; true when at least two fingers report contact.
+  bool Close();
+  /// Switches the gripper (and the planner's model of it) to `mode` unless it is in it: the
+  /// scissor axis moves with the hand open, mode_change_s of waiting.
+  void UseMode(hw::GripperMode mode);
+  hw::GripperMode BaseMode() const;
+  /// pinch for a part seen narrower than pinch_below_width_m across its axis (when that is on).
+  void UseModeFor(int obj, const Blob& b, std::optional<double> axis);
+  /// After a narrow release in the box the nearly closed fingers hang in the wrist camera's
+  /// view of a close look at a small part: open the hand again first (where that is free).
+  void ReopenAfterNarrowRelease();
+  /// Where a release over a pocket opens to: box_release_margin counts beyond the contact.
+  int BoxReleasePosition() const;
+  /// How much higher than the tool point z a release at (xy, yaw) would have to let go for its
+  /// fingers, at the last grasp's closing opened to the box release, to clear the placed parts:
+  /// 0, 2 mm, ... up to `max` (more than `max` when none clears).
+  double PredictReleaseRaise(const Eigen::Vector2d& xy, double yaw, double z, double max);
+  /// With check_hold: true if at least two fingers report contact (gDT 2); else the attempt is
+  /// marked grasp lost at `stage` and false returned.
+  bool StillHolding(AttemptReport& a, const std::string& stage);
+  /// Tool point height that keeps the open fingertips approach_height_m over a top at top_z.
+  double AboveToolZ(double top_z) const;
+  /// Tool point height of a grasp: the closing fingertips fingertip_clearance_m over support_z.
+  double GraspToolZ(double support_z) const;
+
+  int opening() const { return opening_; }
+  double reach_close() const { return reach_close_; }
+  int contact_position() const { return contact_position_; }  // the last close's, until opened
+  int last_contact() const { return last_contact_; }          //   the same, kept after
+  const HandParams& params() const { return p_; }
+
+ private:
+  void Command(int position);  // moves the fingers there and waits for them to settle
+
+  const TaskPorts& ports_;
+  Obstacles& obstacles_;
+  const HandParams& p_;
+  double reach_open_ = 0.0, reach_close_ = 0.0;  // fingers beyond the tool point (Motion)
+  int opening_ = 0;                              // finger position the hand opens to
+  std::optional<hw::GripperMode> mode_;          // the gripper's mode, once set
+  int contact_position_ = -1;                    // where the last close stopped (counts)
+  int last_contact_ = -1;                        //   the same, kept after the release
+  bool narrow_release_ = false;                  // the hand was last opened only just free
+  int hand_position_ = 0;                        // where Open() last put the fingers (counts)
 };
 
 }  // namespace kittwin::task

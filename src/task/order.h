@@ -3,7 +3,11 @@
 // a part lost on the way tried again, a pick no plan reaches tried again after the others.
 #pragma once
 
+#include <vector>
+
 #include "common/params.h"
+#include "common/rng.h"
+#include "task/task_report.h"
 
 namespace kittwin::task {
 
@@ -19,5 +23,16 @@ struct OrderParams {
   /// Declared keys: the field names. `improved`: every one on, 2 retries.
   static OrderParams Read(const ParamSet& p, bool improved);
 };
+
+/// Every object of the report's overview in a random order from `rng`'s "order" stream; with
+/// lowest_first then sorted (stably) by how far it will stand out of the plate: its perceived
+/// height less its matched pocket's depth.
+std::vector<int> AttemptOrder(const TaskReport& report, const Rng& rng, bool lowest_first);
+/// A part lost on the way (the hand's status says so after the lift or the carry): worth looking
+/// for where it was and trying again.
+bool LostOnTheWay(const AttemptReport& a);
+/// No plan reached the part before the hand touched it: defer_blocked_picks tries it again after
+/// the others, once, unless it is the last one.
+bool Defer(const AttemptReport& a, const OrderParams& p, bool deferred_before, bool last);
 
 }  // namespace kittwin::task
