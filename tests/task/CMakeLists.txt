@@ -2,3 +2,6 @@ kittwin_add_test(strategy_params_test SOURCES strategy_params_test.cc DEPS kittw
 kittwin_add_test(task_geometry_test SOURCES task_geometry_test.cc DEPS kittwin_task)
 kittwin_add_test(kitting_task_test SOURCES kitting_task_test.cc DEPS kittwin_task)
 kittwin_add_test(task_layering_test SOURCES task_layering_test.cc DEPS kittwin_common)
+kittwin_add_test(order_test SOURCES order_test.cc DEPS kittwin_task)
+kittwin_add_test(place_test SOURCES place_test.cc DEPS kittwin_task)
+kittwin_add_test(obstacles_test SOURCES obstacles_test.cc DEPS kittwin_task)
