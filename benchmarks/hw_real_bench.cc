@@ -12,15 +12,15 @@
 #include "real/rtde_client.h"
 #include "real/tcp_socket.h"
 #include "real/ur_control_script.h"
-#include "robotiq_gripper_peer.h"
-#include "ur_controller_peer.h"
+#include "serve/robotiq_gripper_peer.h"
+#include "serve/ur_controller_peer.h"
 
 namespace kittwin::real {
 namespace {
 
 void RtdeCommandToAck(benchmark::State& state) {
-  peers::UrPeerOptions o;
-  peers::UrControllerPeer peer(o);
+  kittwin::serve::UrPeerOptions o;
+  kittwin::serve::UrControllerPeer peer(o);
   RtdeOptions ro;
   ro.port = peer.rtde_port();
   ro.watchdog_s = 1.0;
@@ -53,7 +53,7 @@ void RtdeCommandToAck(benchmark::State& state) {
 BENCHMARK(RtdeCommandToAck)->Unit(benchmark::kMillisecond)->Iterations(100);
 
 void RtdeStatePeriod(benchmark::State& state) {
-  peers::UrControllerPeer peer(peers::UrPeerOptions{});
+  kittwin::serve::UrControllerPeer peer(kittwin::serve::UrPeerOptions{});
   RtdeOptions ro;
   ro.port = peer.rtde_port();
   ro.watchdog_s = 1.0;
@@ -74,7 +74,7 @@ void RtdeStatePeriod(benchmark::State& state) {
 BENCHMARK(RtdeStatePeriod)->Unit(benchmark::kMillisecond)->Iterations(250);
 
 void ModbusStatusRead(benchmark::State& state) {
-  peers::RobotiqGripperPeer peer(peers::GripperPeerOptions{});
+  kittwin::serve::RobotiqGripperPeer peer(kittwin::serve::GripperPeerOptions{});
   RobotiqConfig c;
   c.port = peer.port();
   RobotiqGripper g(c);
@@ -84,7 +84,7 @@ void ModbusStatusRead(benchmark::State& state) {
 BENCHMARK(ModbusStatusRead)->Unit(benchmark::kMicrosecond);
 
 void ModbusCommandWrite(benchmark::State& state) {
-  peers::RobotiqGripperPeer peer(peers::GripperPeerOptions{});
+  kittwin::serve::RobotiqGripperPeer peer(kittwin::serve::GripperPeerOptions{});
   RobotiqConfig c;
   c.port = peer.port();
   RobotiqGripper g(c);

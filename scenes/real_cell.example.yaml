@@ -72,6 +72,7 @@ hardware:
     servo_gain: 300
     stop_decel_rad_s2: 2.0
     start_tolerance_rad: 0.02
+    arrival_tolerance_rad: 0.01   # actual joints vs the target once the arm reports done
     max_joint_speed_rad_s: 0.5    # speed cap: trajectories faster than this are refused
     max_tcp_speed_m_s: 0.25
     joint_min_rad: [-6.2832, -3.1416, -3.1416, -6.2832, -6.2832, -6.2832]
@@ -96,6 +97,9 @@ hardware:
     frame_timeout_s: 2.0
     oni_repeat: false
     fov_deg: [57.5, 45.0]         # hfov, vfov; used only if the device or .oni reports none
+  # Where the dry run's twin arm starts (rad; the real arm starts where it stands): the flange
+  # must lie inside the workspace box above. This one is the twin's home turned to face the table.
+  start_joints: [3.1416, -1.5708, 1.5708, -1.5708, -1.5708, 0.0]
   hand_eye:                       # MEASURE: camera (OpenCV axes) in the flange frame, calibrated
     translation_m: [0.0, 0.095, 0.035]
     rpy_rad: [0.0, 0.0, 0.0]

@@ -2,6 +2,9 @@
 
 #include "common/error.h"
 #include "robot/gripper_kinematics.h"
+#ifdef KITTWIN_HAVE_REAL
+#include "real/real_config.h"
+#endif
 
 namespace kittwin::bench {
 
@@ -22,6 +25,14 @@ task::CellDescription CellFromScene(const scene::Scene& s) {
   c.vision = s.vision;
   c.strategy = s.strategy;
   c.planning = s.planning;
+#ifdef KITTWIN_HAVE_REAL
+  if (s.backend == "real") {  // plans the real backend takes: its caps, as the plan is timed
+    const real::RealCellConfig r = real::ParseRealCellConfig(s.hardware);
+    c.max_joint_speed_rad_s = r.arm.limits.max_joint_speed_rad_s * r.arm.time_scale;
+    c.max_flange_speed_m_s = r.arm.limits.max_tcp_speed_m_s * r.arm.time_scale;
+    c.flange_box_B = {r.arm.limits.workspace_min_m, r.arm.limits.workspace_max_m};
+  }
+#endif
   return c;
 }
 

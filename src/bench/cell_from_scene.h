@@ -1,6 +1,8 @@
 // Fills the task's CellDescription from a scene: what a real integrator would write down (robot
 // mount, table, areas, views, mounts, intrinsics, the stage sections). Never the part meshes,
-// outlines or true poses: the task must not see ground truth.
+// outlines or true poses: the task must not see ground truth. With `backend: real` also the
+// hardware section's speed caps (times arm.time_scale) and workspace box, so that every plan is
+// one the real backend takes (InputError for a bad hardware section).
 #pragma once
 
 #include "scene/scene.h"

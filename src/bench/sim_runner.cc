@@ -104,6 +104,7 @@ IterationOutcome SimIterationRunner::Run(int iteration, const fs::path& run_dir,
   Rng layout_rng = it.Derive("layout");
   const scene::Layout layout = scene::SampleLayout(scene, layout_rng);
   sim::SimCell cell(scene, layout, impl_->arm, impl_->gripper, impl_->world_options);
+  if (impl_->options.start_q) cell.arm().ResetTo(*impl_->options.start_q);
   if (!impl_->renderer) impl_->renderer = std::make_shared<render::Renderer>();
   sim::SimCamera sim_camera(cell.world(), scene.camera, it.Derive("sensor"), {}, &cell.clock(),
                             impl_->renderer);

@@ -7,6 +7,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "bench/runner.h"
@@ -25,6 +26,9 @@ struct SimRunnerOptions {
   /// once per iteration, its result is what the task drives. `done` is called after the task.
   std::function<hw::Arm*(hw::Arm& sim_arm)> wrap_arm;
   std::function<void()> done;
+  /// Optional: the arm's joints at the start (kittwin run --dry-run: hardware.start_joints),
+  /// instead of the twin's home configuration.
+  std::optional<robot::JointVector> start_q;
 };
 
 class SimIterationRunner : public IterationRunner {

@@ -11,6 +11,7 @@ const char* ToString(MotionStatus s) {
     case MotionStatus::kProtectiveStop: return "protective_stop";
     case MotionStatus::kConnectionLost: return "connection_lost";
     case MotionStatus::kTimeout: return "timeout";
+    case MotionStatus::kNotReached: return "not_reached";
   }
   return "unknown";
 }

@@ -17,6 +17,7 @@ enum class MotionStatus {
   kProtectiveStop,  // the controller stopped the arm
   kConnectionLost,  // state stream lost or late: the arm was told to stop
   kTimeout,         // did not finish in time
+  kNotReached,      // reported done, but the actual joints are not at the target
 };
 const char* ToString(MotionStatus s);
 

@@ -418,6 +418,7 @@ bool CollisionScene::Detect(std::vector<std::pair<std::string, std::string>>* ou
 bool CollisionScene::IsValid(const robot::JointVector& q) {
   ++num_checks_;
   if (!WithinLimits(q)) return false;
+  if (options_.state_filter && !options_.state_filter(q)) return false;
   PoseArm(q);
   return !Detect(nullptr);
 }

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <utility>
@@ -45,6 +46,9 @@ struct CollisionSceneOptions {
   double link_padding_m = 0.005;  // every arm and gripper shape grows by this much
   /// Gripper joint positions (URDF names); unnamed joints stay at 0 (clamped into limits).
   std::vector<std::pair<std::string, double>> gripper_joints;
+  /// Optional: a further condition on a valid state (the real cell's workspace box on the
+  /// flange); a joint vector for which it returns false is invalid like a collision.
+  std::function<bool(const robot::JointVector&)> state_filter;
 };
 
 class CollisionScene {

@@ -20,6 +20,23 @@ TimingParams TimingParams::FromParams(const ParamSet& p) {
 
 namespace {
 
+// The largest flange distance per joint-space arc length along the section (sampled every 5 mrad
+// of arc: the chord of so short a step is the arc to well under a per mille).
+double MaxFlangeRatio(const std::vector<JointVector>& pts, const TimingParams& prm) {
+  double worst = 0;
+  for (size_t k = 0; k + 1 < pts.size(); ++k) {
+    const double len = (pts[k + 1] - pts[k]).norm();
+    const int m = std::max(1, static_cast<int>(std::ceil(len / 0.005)));
+    Eigen::Vector3d p = prm.flange_position(pts[k]);
+    for (int i = 1; i <= m; ++i) {
+      const Eigen::Vector3d p1 = prm.flange_position(pts[k] + (pts[k + 1] - pts[k]) * i / m);
+      worst = std::max(worst, (p1 - p).norm() / (len / m));
+      p = p1;
+    }
+  }
+  return worst;
+}
+
 // One section: waypoints joined by straight segments, at rest at both ends.
 void AppendSection(const std::vector<JointVector>& pts, const TimingParams& prm,
                    robot::JointTrajectory* traj) {
@@ -52,6 +69,10 @@ void AppendSection(const std::vector<JointVector>& pts, const TimingParams& prm,
       const double len = std::min(cum[k] - cum[k - 1], cum[k + 1] - cum[k]);
       if (turn > 1e-12) vmax = std::min(vmax, std::sqrt(0.2 * a_min * len / turn));
     }
+  }
+  if (prm.max_flange_speed_m_s > 0 && prm.flange_position) {
+    const double ratio = MaxFlangeRatio(pts, prm);
+    if (ratio > 1e-12) vmax = std::min(vmax, prm.max_flange_speed_m_s / ratio);
   }
   const double S = cum.back();
   // Trapezoid (or triangle) in arc length s.

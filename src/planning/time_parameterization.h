@@ -9,9 +9,11 @@
 // speed profile; at the polyline's vertices the sampled velocity still turns by up to
 // speed x turn (small for dense paths). Joint-space plans (few sharp corners) stop at each waypoint,
 // like movej through waypoints; dense Cartesian paths move in one smooth profile. Samples every
-// sample_dt_s plus each section end.
+// sample_dt_s plus each section end. With a flange speed cap the section's speed bound also keeps
+// the flange under it.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "common/params.h"
@@ -24,6 +26,10 @@ struct TimingParams {
   robot::JointVector max_acceleration = robot::JointVector::Constant(1.4);   // rad/s^2
   double sample_dt_s = 0.008;           // 125 Hz, the CB3 control rate
   double corner_tolerance_rad = 0.05;   // direction change that forces a stop
+  /// Optional: a cap on the flange speed (m/s, > 0) with the flange position of a joint vector
+  /// (any fixed frame); each section's speed bound keeps |d flange / dt| under it.
+  double max_flange_speed_m_s = 0;
+  std::function<Eigen::Vector3d(const robot::JointVector&)> flange_position;
 
   /// Reads max_joint_velocity, max_joint_acceleration (one number for all joints), sample_dt,
   /// corner_tolerance.

@@ -10,6 +10,6 @@ kittwin_add_library(kittwin_real
   SOURCES tcp_socket.cc rtde_protocol.cc rtde_client.cc ur_control_script.cc
           ${CMAKE_CURRENT_BINARY_DIR}/kittwin_control_script.cc motion_guard.cc
           ur_script_writer.cc ur_arm.cc dry_run_arm.cc robotiq_registers.cc robotiq_gripper.cc
-          openni_camera.cc real_config.cc real_clock.cc real_cell.cc
+          openni_camera.cc real_config.cc real_clock.cc real_cell.cc interrupt_gate.cc net_camera.cc
   DEPS kittwin_hw kittwin_robot kittwin_common Eigen3::Eigen Threads::Threads PkgConfig::MODBUS
        PkgConfig::OPENNI2)

@@ -11,8 +11,16 @@ RealCell ConnectRealCell(const RealCellConfig& config, bool open_camera) {
   cell.gripper = std::make_unique<RobotiqGripper>(config.gripper);
   cell.gripper->Connect();
   if (open_camera) {
-    cell.camera = std::make_unique<OpenniCamera>(config.camera);
-    cell.camera->Open();
+    if (const auto net = ParseNetCameraDevice(config.camera.device)) {
+      auto camera = std::make_unique<NetCamera>(net->first, net->second,
+                                                config.camera.frame_timeout_s);
+      camera->Open();
+      cell.camera = std::move(camera);
+    } else {
+      auto camera = std::make_unique<OpenniCamera>(config.camera);
+      camera->Open();
+      cell.camera = std::move(camera);
+    }
   }
   return cell;
 }

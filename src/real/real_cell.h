@@ -1,10 +1,12 @@
 // The real cell's hardware, built from RealCellConfig: the UR10 over RTDE/URScript, the Robotiq
-// 3-finger gripper over Modbus TCP, the Carmine over OpenNI2 and a real clock, each connected.
+// 3-finger gripper over Modbus TCP, the Carmine over OpenNI2 (or, camera.device "tcp:HOST:PORT",
+// the frames of a served twin: NetCamera) and a real clock, each connected.
 // ConnectRealCell throws RuntimeFailure naming the device that failed (the others are closed).
 #pragma once
 
 #include <memory>
 
+#include "real/net_camera.h"
 #include "real/openni_camera.h"
 #include "real/real_clock.h"
 #include "real/real_config.h"
@@ -16,7 +18,7 @@ namespace kittwin::real {
 struct RealCell {
   std::unique_ptr<UrArm> arm;
   std::unique_ptr<RobotiqGripper> gripper;
-  std::unique_ptr<OpenniCamera> camera;
+  std::unique_ptr<hw::RgbdCamera> camera;  // OpenniCamera, or NetCamera for "tcp:HOST:PORT"
   std::unique_ptr<SteadyClock> clock;
   Pose X_FC = Pose::Identity();  // hand-eye from the cell file
 };

@@ -76,6 +76,22 @@ std::vector<double> Numbers(const ParamSet& p, const std::string& key, size_t n,
 
 Eigen::Vector3d Vec3(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
 
+// start_joints: six joints within the limits whose flange lies in the workspace box.
+std::optional<robot::JointVector> StartJoints(const ParamSet& p, const MotionLimits& limits) {
+  if (!p.Has("start_joints")) {
+    Text(p, "start_joints", "");
+    return std::nullopt;
+  }
+  const auto v = Numbers(p, "start_joints", 6, -2 * M_PI - 1e-3, 2 * M_PI + 1e-3, {});
+  const robot::JointVector q = Eigen::Map<const robot::JointVector>(v.data());
+  const std::string value = p.values().at("start_joints");
+  if (auto why = CheckSetpoints({q}, 0.008, limits)) {
+    throw InputError(Ctx(p) + ": key 'start_joints': value '" + value + "': " +
+                     why->substr(why->find(':') + 2));
+  }
+  return q;
+}
+
 }  // namespace
 
 std::vector<std::string> RealCellConfigKeys() {
@@ -93,6 +109,7 @@ std::vector<std::string> RealCellConfigKeys() {
           "arm.servo_gain",
           "arm.stop_decel_rad_s2",
           "arm.start_tolerance_rad",
+          "arm.arrival_tolerance_rad",
           "arm.max_joint_speed_rad_s",
           "arm.max_tcp_speed_m_s",
           "arm.joint_min_rad",
@@ -115,7 +132,8 @@ std::vector<std::string> RealCellConfigKeys() {
           "camera.oni_repeat",
           "camera.fov_deg",
           "hand_eye.translation_m",
-          "hand_eye.rpy_rad"};
+          "hand_eye.rpy_rad",
+          "start_joints"};
 }
 
 RealCellConfig ParseRealCellConfig(const ParamSet& p) {
@@ -135,6 +153,7 @@ RealCellConfig ParseRealCellConfig(const ParamSet& p) {
   a.servo_gain = p.Double("arm.servo_gain", 300, 100, 2000);
   a.stop_decel_rad_s2 = p.Double("arm.stop_decel_rad_s2", 2.0, 0.5, 20.0);
   a.start_tolerance_rad = p.Double("arm.start_tolerance_rad", 0.02, 0.001, 0.2);
+  a.arrival_tolerance_rad = p.Double("arm.arrival_tolerance_rad", 0.01, 0.001, 0.2);
   Require(p, "arm.max_joint_speed_rad_s", "the speed cap of every joint, rad/s");
   a.limits.max_joint_speed_rad_s = p.Double("arm.max_joint_speed_rad_s", 1.0, 0.01, 3.15);
   a.limits.max_tcp_speed_m_s = p.Double("arm.max_tcp_speed_m_s", 0.5, 0.01, 2.0);
@@ -190,6 +209,7 @@ RealCellConfig ParseRealCellConfig(const ParamSet& p) {
   const auto t = Numbers(p, "hand_eye.translation_m", 3, -1.0, 1.0, {});
   const auto r = Numbers(p, "hand_eye.rpy_rad", 3, -2 * M_PI, 2 * M_PI, {});
   c.X_FC = PoseFromXyzRpy(t[0], t[1], t[2], r[0], r[1], r[2]);
+  c.start_joints = StartJoints(p, a.limits);
 
   p.RejectUnknown();
   return c;

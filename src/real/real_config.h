@@ -5,6 +5,7 @@
 // out-of-range or unknown key throws InputError naming the file, key and value (exit code 2).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,9 @@ struct RealCellConfig {
   RobotiqConfig gripper;
   OpenniConfig camera;
   Pose X_FC = Pose::Identity();  // hand-eye: camera (OpenCV axes) in the flange frame
+  /// hardware.start_joints (rad): where the dry run's twin arm starts (the real arm starts where
+  /// it stands). Checked against the joint limits and, by its flange, the workspace box.
+  std::optional<robot::JointVector> start_joints;
 };
 
 RealCellConfig ParseRealCellConfig(const ParamSet& hardware);

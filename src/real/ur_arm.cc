@@ -114,12 +114,37 @@ void UrArm::Connect() {
                          " did not start within " + std::to_string(config_.script_start_timeout_s) +
                          " s (robot mode " + RobotModeName(s.robot_mode) + ", safety mode " +
                          SafetyModeName(s.safety_mode) + ", runtime state " +
-                         RuntimeStateName(s.runtime_state) +
-                         "); power on, release the brakes, and on e-Series select remote control");
+                         RuntimeStateName(s.runtime_state) + "); " + StartHint(s));
   }
   command_id_ = s.output_int[reg::kOutAckId - reg::kFirstOutInt];
   KITTWIN_LOG(kInfo, "UR " << config_.host << ": " << kControlProgramName << " running, controller "
                            << rtde_->controller_version().ToString());
+}
+
+std::string UrArm::StartHint(const RtdeState& s) const {
+  if (s.robot_mode != kRobotModeRunning) {
+    return "the robot is not running: power it on and release the brakes on the pendant";
+  }
+  if (s.safety_mode != kSafetyNormal) {
+    return "the safety mode is not normal: clear the stop on the pendant";
+  }
+  return "the robot runs and its safety mode is normal, but the program sent to port " +
+         std::to_string(config_.script_port) +
+         " did not start: on e-Series select remote control, and check that no other program "
+         "holds the controller";
+}
+
+hw::MotionResult UrArm::CheckArrival(const RtdeState& s, const robot::JointVector& target) const {
+  robot::JointVector e;
+  for (int j = 0; j < 6; ++j) e[j] = s.actual_q[j] - target[j];
+  if (e.cwiseAbs().maxCoeff() <= config_.arrival_tolerance_rad) return {hw::MotionStatus::kDone, ""};
+  std::ostringstream m;
+  m << "did not reach the target: joint errors [rad] =";
+  for (int j = 0; j < 6; ++j) m << ' ' << e[j];
+  m << " (tolerance " << config_.arrival_tolerance_rad << " rad), though " << kControlProgramName
+    << " reported the motion done";
+  KITTWIN_LOG(kError, "UR " << config_.host << ": " << m.str());
+  return {hw::MotionStatus::kNotReached, m.str()};
 }
 
 hw::ArmState UrArm::DoGetState() {
@@ -195,8 +220,12 @@ std::optional<hw::MotionResult> UrArm::CheckDuringMotion(const RtdeState& s, int
 
 void UrArm::SendStopCommand() {
   if (!rtde_) return;
-  ++command_id_;
-  rtde_->Send(Inputs(command_id_, UrCommand::kStop, last_target_, 0, false));
+  robot::JointVector target;
+  {
+    std::lock_guard<std::mutex> lock(target_mutex_);
+    target = last_target_;
+  }
+  rtde_->Send(Inputs(++command_id_, UrCommand::kStop, target, 0, false));
 }
 
 void UrArm::SendStopScript() {
@@ -250,7 +279,7 @@ hw::MotionResult UrArm::DoExecute(const robot::JointTrajectory& trajectory) {
 
   const int32_t id = ++command_id_;
   ++motions_sent_;
-  last_target_ = setpoints.front();
+  SetLastTarget(setpoints.front());
   const bool single = setpoints.size() == 1;
   if (!rtde_->Send(Inputs(id, UrCommand::kServoStream, setpoints.front(), 0, single))) {
     return Fault(hw::MotionStatus::kConnectionLost, "could not write the command registers");
@@ -276,7 +305,7 @@ hw::MotionResult UrArm::DoExecute(const robot::JointTrajectory& trajectory) {
     if (!s) return Fault(hw::MotionStatus::kConnectionLost, rtde_->health_message());
     seq = s->sequence;
     if (auto fault = CheckDuringMotion(*s, id)) return Fault(fault->status, fault->message);
-    last_target_ = setpoints[i];
+    SetLastTarget(setpoints[i]);
     const bool end = i + 1 == setpoints.size();
     if (!rtde_->Send(
             Inputs(id, UrCommand::kServoStream, setpoints[i], static_cast<int32_t>(i), end))) {
@@ -293,7 +322,7 @@ hw::MotionResult UrArm::DoExecute(const robot::JointTrajectory& trajectory) {
     if (s->output_int[reg::kOutAckId - reg::kFirstOutInt] == id &&
         s->output_int[reg::kOutStatus - reg::kFirstOutInt] ==
             static_cast<int32_t>(UrCommandStatus::kDone)) {
-      return {hw::MotionStatus::kDone, ""};
+      return CheckArrival(*s, setpoints.back());
     }
     if (SecondsSince(t_end) > config_.settle_timeout_s) {
       return Fault(hw::MotionStatus::kTimeout, "the arm did not report the end of the motion within " +

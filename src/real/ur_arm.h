@@ -8,7 +8,9 @@
 // stops the arm and returns the status; motion is never retried. Connect() throws RuntimeFailure.
 #pragma once
 
+#include <atomic>
 #include <memory>
+#include <mutex>
 #include <string>
 
 #include "hw/arm.h"
@@ -34,6 +36,7 @@ struct UrArmConfig {
   double servo_gain = 300;
   double stop_decel_rad_s2 = 2.0;
   double start_tolerance_rad = 0.02;  // first knot vs actual joints
+  double arrival_tolerance_rad = 0.01;  // actual joints vs the last knot once "done" is reported
   MotionLimits limits;
 };
 
@@ -71,18 +74,28 @@ class UrArm : public hw::Arm {
  private:
   std::optional<hw::MotionResult> CheckDuringMotion(const RtdeState& s, int32_t id) const;
   std::string NotReadyReason(const RtdeState& s) const;
+  /// kDone if the actual joints of `s` are within arrival_tolerance_rad of `target`, else
+  /// kNotReached with every joint's error.
+  hw::MotionResult CheckArrival(const RtdeState& s, const robot::JointVector& target) const;
+  /// What to do when kittwin_control's heartbeat did not start, from the modes seen in `s`.
+  std::string StartHint(const RtdeState& s) const;
   RtdeInputs Inputs(int32_t id, UrCommand command, const robot::JointVector& target, int32_t seq,
                     bool end) const;
   /// Stops the arm after a fault: the stop command over RTDE if the socket is open, and over the
   /// script port too when the connection is in doubt (then RTDE is closed: Connect() again).
   hw::MotionResult Fault(hw::MotionStatus status, const std::string& message);
   void SendStopCommand();
+  void SetLastTarget(const robot::JointVector& q) {
+    std::lock_guard<std::mutex> lock(target_mutex_);
+    last_target_ = q;
+  }
   void SendStopScript();
 
   UrArmConfig config_;
   std::unique_ptr<RtdeClient> rtde_;
-  int32_t command_id_ = 0;
+  std::atomic<int32_t> command_id_{0};  // Stop() may come from another thread (Ctrl-C)
   int motions_sent_ = 0;
+  mutable std::mutex target_mutex_;  // guards last_target_ for a Stop() from another thread
   robot::JointVector last_target_ = robot::JointVector::Zero();
 };
 

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 
 #include "common/depth_frame.h"
@@ -30,6 +31,12 @@ struct CellDescription {
   AreaXY parts_area, box_area;
   std::map<std::string, Pose> views;             // named camera poses X_WC (optional)
   Pose X_FC = Pose::Identity();                  // camera in the flange frame (hand-eye)
+  // The real cell's motion caps (0 / unset = none), so that a plan is one the real backend takes:
+  // joint and flange speeds as planned (the arm's time_scale already applied), and a box the
+  // flange origin stays in (robot base frame, m).
+  double max_joint_speed_rad_s = 0;
+  double max_flange_speed_m_s = 0;
+  std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> flange_box_B;
   Pose X_FT = Pose::Identity();                  // tool point in the flange frame
   CameraIntrinsics K;
   double expected_gap_m = 0.00225;               // clearance per side the box is made with

@@ -38,6 +38,29 @@ geometry::Ring Ccw(std::vector<Eigen::Vector2d> ring) {
 
 }  // namespace
 
+// The real cell's caps (CellDescription): joint and flange speed in the timing, with 2 % left
+// for the backend's 125 Hz resampling, and the flange box as a condition on a valid state.
+void PlanningMotion::ApplyCellCaps(planning::CollisionSceneOptions* opt) {
+  constexpr double kMargin = 0.98;
+  if (cell_.max_joint_speed_rad_s > 0) {
+    timing_.max_velocity =
+        timing_.max_velocity.cwiseMin(robot::JointVector::Constant(kMargin * cell_.max_joint_speed_rad_s));
+  }
+  if (cell_.max_flange_speed_m_s > 0) {
+    timing_.max_flange_speed_m_s = kMargin * cell_.max_flange_speed_m_s;
+    timing_.flange_position = [this](const robot::JointVector& q) {
+      return Eigen::Vector3d(kin_.Forward(q).translation());
+    };
+  }
+  if (cell_.flange_box_B) {
+    const auto box = *cell_.flange_box_B;
+    opt->state_filter = [this, box](const robot::JointVector& q) {
+      const Eigen::Vector3d p = kin_.Forward(q).translation();
+      return (p.array() >= box.first.array()).all() && (p.array() <= box.second.array()).all();
+    };
+  }
+}
+
 PlanningMotion::PlanningMotion(const CellDescription& cell) : cell_(cell) {
   arm_ = robot::LoadUrdf(cell.arm_urdf);
   gripper_ = robot::LoadUrdf(cell.gripper_urdf);
@@ -51,6 +74,7 @@ PlanningMotion::PlanningMotion(const CellDescription& cell) : cell_(cell) {
   cartesian_ = planning::CartesianParams::FromParams(p);
   timing_ = planning::TimingParams::FromParams(p);
   p.RejectUnknown();
+  ApplyCellCaps(&opt);
   scene_ = std::make_unique<planning::CollisionScene>(arm_, &gripper_, opt);
   // The table from the cell description: a box below its top face.
   if (cell.table_size_m.z() > 0) {

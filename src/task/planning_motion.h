@@ -41,6 +41,8 @@ class PlanningMotion : public Motion {
   planning::CollisionScene& collision_scene() { return *scene_; }
 
  private:
+  void ApplyCellCaps(planning::CollisionSceneOptions* opt);
+
   const CellDescription& cell_;
   robot::RobotModel arm_, gripper_;
   robot::Ur10Kinematics kin_;

@@ -18,3 +18,8 @@ add_dependencies(runner_test bench_fake_kittwin)
 kittwin_add_test(bench_parallel_test SOURCES bench_parallel_test.cc DEPS kittwin_common
                  LABELS integration)
 add_dependencies(bench_parallel_test bench_fake_kittwin)
+if(TARGET kittwin_real_test_sim_peers AND EXISTS ${PROJECT_SOURCE_DIR}/src/bench/real_runner.cc)
+  kittwin_add_test(real_runner_test SOURCES real_runner_test.cc
+                   DEPS kittwin_bench kittwin_real_test_sim_peers LABELS integration)
+  add_dependencies(real_runner_test kittwin)
+endif()

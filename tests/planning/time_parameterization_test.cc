@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "common/rng.h"
+#include "robot/ur10_kinematics.h"
 
 namespace kittwin::planning {
 namespace {
@@ -96,6 +97,35 @@ TEST(TimeParameterizationTest, DenseSmoothPathIsOneProfile) {
   EXPECT_EQ(stops, 0);
   EXPECT_EQ(t.q.back(), path.back());
   ExpectWithinLimits(t, p);
+}
+
+// The largest flange speed between consecutive samples (m/s).
+double MaxFlangeSpeed(const robot::JointTrajectory& t, const robot::Ur10Kinematics& kin) {
+  double v = 0;
+  for (size_t i = 1; i < t.q.size(); ++i) {
+    const double d = (kin.Forward(t.q[i]).translation() - kin.Forward(t.q[i - 1]).translation()).norm();
+    v = std::max(v, d / (t.t_s[i] - t.t_s[i - 1]));
+  }
+  return v;
+}
+
+TEST(TimeParameterizationTest, FlangeSpeedCapHoldsOnEverySample) {
+  // The arm stretched out and swung about the base: 1 rad/s on the base is ~1.2 m/s at the flange.
+  const robot::Ur10Kinematics kin;
+  JointVector a, b, c;
+  a << -0.5, -0.3, 0.3, -1.5, -1.5, 0;
+  b << 0.5, -0.4, 0.5, -1.5, -1.5, 0;
+  c << 0.9, -0.2, 0.2, -1.4, -1.5, 0.3;
+  TimingParams p;
+  const double free_speed = MaxFlangeSpeed(TimeParameterize({a, b, c}, p), kin);
+  ASSERT_GT(free_speed, 0.6);
+  p.max_flange_speed_m_s = 0.25;
+  p.flange_position = [&](const JointVector& q) { return Eigen::Vector3d(kin.Forward(q).translation()); };
+  const robot::JointTrajectory t = TimeParameterize({a, b, c}, p);
+  ExpectWithinLimits(t, p);
+  EXPECT_LE(MaxFlangeSpeed(t, kin), 0.25 * (1 + 1e-3));
+  EXPECT_GT(MaxFlangeSpeed(t, kin), 0.2);  // the cap bounds, it does not crawl
+  EXPECT_TRUE(t.q.back().isApprox(c));
 }
 
 TEST(TimeParameterizationTest, DegenerateInputs) {

@@ -1,11 +1,10 @@
 # tests/real: the real cell backend. Protocol tests talk to peers on 127.0.0.1 that the tests start
-# themselves (peers/): a UR controller (RTDE + script port) and a Robotiq gripper (libmodbus
+# themselves (src/serve): a UR controller (RTDE + script port) and a Robotiq gripper (libmodbus
 # server); the twin behind those peers runs the real backend's protocols against src/sim.
 if(TARGET kittwin_real)
-  add_library(kittwin_real_test_peers STATIC peers/ur_controller_peer.cc peers/robotiq_gripper_peer.cc)
-  target_include_directories(kittwin_real_test_peers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/peers)
-  target_link_libraries(kittwin_real_test_peers PUBLIC kittwin_real PkgConfig::MODBUS
-                        Threads::Threads)
+  # The peers are src/serve's (kittwin serve is made of them).
+  add_library(kittwin_real_test_peers INTERFACE)
+  target_link_libraries(kittwin_real_test_peers INTERFACE kittwin_serve)
 
   kittwin_add_test(rtde_protocol_test SOURCES rtde_protocol_test.cc DEPS kittwin_real)
   kittwin_add_test(ur_control_script_test SOURCES ur_control_script_test.cc DEPS kittwin_real)
@@ -30,10 +29,13 @@ if(TARGET kittwin_real)
 endif()
 
 if(TARGET kittwin_real AND TARGET kittwin_sim AND TARGET kittwin_scene)
-  add_library(kittwin_real_test_sim_peers STATIC peers/sim_backed_models.cc)
-  target_link_libraries(kittwin_real_test_sim_peers PUBLIC kittwin_real_test_peers kittwin_sim)
+  add_library(kittwin_real_test_sim_peers INTERFACE)
+  target_link_libraries(kittwin_real_test_sim_peers INTERFACE kittwin_serve kittwin_sim)
   kittwin_add_test(twin_behind_peers_test SOURCES twin_behind_peers_test.cc
                    DEPS kittwin_real_test_sim_peers kittwin_scene LABELS integration)
+  kittwin_add_test(real_cell_example_test SOURCES real_cell_example_test.cc
+                   DEPS kittwin_real kittwin_scene LABELS integration)
+  add_dependencies(real_cell_example_test kittwin)
   if(TARGET kittwin_task AND TARGET kittwin_bench)
     kittwin_add_test(rehearsal_test SOURCES rehearsal_test.cc
                      DEPS kittwin_real_test_sim_peers kittwin_task kittwin_bench LABELS integration)

@@ -71,7 +71,27 @@ TEST(RealConfigTest, EveryKeyCanBeSet) {
   EXPECT_DOUBLE_EQ(c.camera.fov_deg[0], 58.0);
   EXPECT_DOUBLE_EQ(c.camera.fov_deg[1], 45.5);
   EXPECT_NEAR(c.X_FC.linear()(1, 0), 1.0, 1e-6);
-  EXPECT_EQ(RealCellConfigKeys().size(), 37u);
+  EXPECT_EQ(RealCellConfigKeys().size(), 39u);
+}
+
+TEST(RealConfigTest, StartJointsMustPutTheFlangeInsideTheWorkspaceBox) {
+  ParamSet p = Minimal();
+  EXPECT_FALSE(ParseRealCellConfig(p).start_joints.has_value());
+  p.Set("start_joints", "3.1416, -1.5708, 1.5708, -1.5708, -1.5708, 0");
+  const RealCellConfig c = ParseRealCellConfig(p);
+  ASSERT_TRUE(c.start_joints.has_value());
+  EXPECT_NEAR((*c.start_joints)[0], 3.1416, 1e-12);
+  ParamSet q = Minimal();
+  q.Set("workspace.min_m", "-0.2,-1.0,0.0");
+  q.Set("start_joints", "0, -1.5708, 1.5708, -1.5708, -1.5708, 0");  // the twin's home: x -0.69
+  try {
+    ParseRealCellConfig(q);
+    FAIL() << "a start outside the workspace box was accepted";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("key 'start_joints'"), std::string::npos) << m;
+    EXPECT_NE(m.find("outside the workspace box"), std::string::npos) << m;
+  }
 }
 
 TEST(RealConfigTest, MissingRequiredKeysAreNamed) {

@@ -14,7 +14,7 @@
 #include "sim/sim_cell.h"
 #include "scene/layout.h"
 #include "scene/scene.h"
-#include "sim_backed_models.h"
+#include "serve/sim_backed_models.h"
 #include "task/kitting_task.h"
 #include "task/planning_motion.h"
 #include "task/strategy_params.h"
@@ -31,15 +31,15 @@ TEST(RehearsalTest, TheKittingTaskForOnePartOverTheWireWithTheTwinBehind) {
   sim::SimCell cell(scene, layout);
   sim::SimCamera camera(cell.world(), scene.camera, it.Derive("sensor"), {}, &cell.clock());
 
-  auto arm_model = std::make_shared<peers::SimArmModel>(cell.arm(), cell.clock());
-  peers::UrPeerOptions ao;
+  auto arm_model = std::make_shared<serve::SimArmModel>(cell.arm(), cell.clock());
+  serve::UrPeerOptions ao;
   ao.model = arm_model;
   ao.settle_timeout_s = 120;
-  peers::UrControllerPeer ur(ao);
-  peers::GripperPeerOptions go;
-  go.model = std::make_shared<peers::SimGripperModel>(cell.gripper(), cell.clock());
+  serve::UrControllerPeer ur(ao);
+  serve::GripperPeerOptions go;
+  go.model = std::make_shared<serve::SimGripperModel>(cell.gripper(), cell.clock());
   go.max_elapsed_per_request_s = 0.02;
-  peers::RobotiqGripperPeer robotiq(go);
+  serve::RobotiqGripperPeer robotiq(go);
 
   UrArmConfig ac;
   ac.rtde_port = ur.rtde_port();

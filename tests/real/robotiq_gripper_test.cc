@@ -7,13 +7,13 @@
 
 #include "common/error.h"
 #include "real/robotiq_gripper.h"
-#include "robotiq_gripper_peer.h"
+#include "serve/robotiq_gripper_peer.h"
 
 namespace kittwin::real {
 namespace {
 
-using peers::GripperPeerOptions;
-using peers::RobotiqGripperPeer;
+using serve::GripperPeerOptions;
+using serve::RobotiqGripperPeer;
 
 RobotiqConfig ConfigFor(const RobotiqGripperPeer& peer) {
   RobotiqConfig c;

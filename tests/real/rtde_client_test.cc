@@ -5,13 +5,13 @@
 
 #include "common/error.h"
 #include "real/rtde_client.h"
-#include "ur_controller_peer.h"
+#include "serve/ur_controller_peer.h"
 
 namespace kittwin::real {
 namespace {
 
-using peers::UrControllerPeer;
-using peers::UrPeerOptions;
+using serve::UrControllerPeer;
+using serve::UrPeerOptions;
 
 RtdeOptions OptionsFor(const UrControllerPeer& peer) {
   RtdeOptions o;

@@ -10,7 +10,7 @@
 #include "sim/sim_cell.h"
 #include "scene/layout.h"
 #include "scene/scene.h"
-#include "sim_backed_models.h"
+#include "serve/sim_backed_models.h"
 
 namespace kittwin::real {
 namespace {
@@ -24,11 +24,11 @@ struct Twin {
 
 TEST(TwinBehindPeersTest, UrArmStreamsATrajectoryToTheSimulatedArm) {
   Twin twin;
-  auto model = std::make_shared<peers::SimArmModel>(twin.cell.arm(), twin.cell.clock());
-  peers::UrPeerOptions o;
+  auto model = std::make_shared<serve::SimArmModel>(twin.cell.arm(), twin.cell.clock());
+  serve::UrPeerOptions o;
   o.model = model;
   o.settle_timeout_s = 60;  // the twin executes the stream after its last setpoint
-  peers::UrControllerPeer peer(o);
+  serve::UrControllerPeer peer(o);
   UrArmConfig c;
   c.rtde_port = peer.rtde_port();
   c.script_port = peer.script_port();
@@ -60,10 +60,10 @@ TEST(TwinBehindPeersTest, UrArmStreamsATrajectoryToTheSimulatedArm) {
 
 TEST(TwinBehindPeersTest, RobotiqGripperClosesTheSimulatedFingers) {
   Twin twin;
-  peers::GripperPeerOptions o;
-  o.model = std::make_shared<peers::SimGripperModel>(twin.cell.gripper(), twin.cell.clock());
+  serve::GripperPeerOptions o;
+  o.model = std::make_shared<serve::SimGripperModel>(twin.cell.gripper(), twin.cell.clock());
   o.max_elapsed_per_request_s = 0.02;
-  peers::RobotiqGripperPeer peer(o);
+  serve::RobotiqGripperPeer peer(o);
   RobotiqConfig c;
   c.port = peer.port();
   c.response_timeout_s = 2.0;

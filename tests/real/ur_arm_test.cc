@@ -9,14 +9,14 @@
 #include "common/error.h"
 #include "real/motion_guard.h"
 #include "real/ur_arm.h"
-#include "ur_controller_peer.h"
+#include "serve/ur_controller_peer.h"
 
 namespace kittwin::real {
 namespace {
 
-using peers::PeerCommand;
-using peers::UrControllerPeer;
-using peers::UrPeerOptions;
+using serve::PeerCommand;
+using serve::UrControllerPeer;
+using serve::UrPeerOptions;
 
 robot::JointVector Home() {
   robot::JointVector q;
@@ -209,6 +209,57 @@ TEST(UrArmTest, ConnectFailsClearlyWhenTheProgramCannotStart) {
   }
   EXPECT_EQ(arm.Execute(Move(Home(), Home(), 0.1)).status, hw::MotionStatus::kRejected);
   EXPECT_EQ(MotionCommands(peer.commands()), 0);
+}
+
+TEST(UrArmTest, ConnectSaysWhatItSawWhenTheRunningRobotDoesNotStartTheProgram) {
+  UrPeerOptions o;
+  o.q0 = Home();
+  o.run_programs = false;  // robot mode 7 running, safety mode 1 normal
+  UrControllerPeer peer(o);
+  UrArmConfig c = ConfigFor(peer);
+  c.script_start_timeout_s = 0.5;
+  UrArm arm(c);
+  try {
+    arm.Connect();
+    FAIL() << "connected although the program never ran";
+  } catch (const RuntimeFailure& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("robot mode 7 (running), safety mode 1 (normal)"), std::string::npos) << m;
+    EXPECT_NE(m.find("the robot runs and its safety mode is normal"), std::string::npos) << m;
+    EXPECT_EQ(m.find("release the brakes"), std::string::npos) << m;
+  }
+}
+
+// An arm that never moves, behind a controller that reports every motion done.
+class StuckArm : public serve::ArmModel {
+ public:
+  explicit StuckArm(const robot::JointVector& q) : q_(q) {}
+  void Step(double, const robot::JointVector*, bool) override {}
+  robot::JointVector q() const override { return q_; }
+  robot::JointVector qd() const override { return robot::JointVector::Zero(); }
+
+ private:
+  robot::JointVector q_;
+};
+
+TEST(UrArmTest, DoneIsCheckedAgainstTheActualJoints) {
+  UrPeerOptions o;
+  o.q0 = Home();
+  o.model = std::make_shared<StuckArm>(Home());
+  o.done_without_arriving = true;
+  UrControllerPeer peer(o);
+  UrArm arm(ConfigFor(peer));
+  arm.Connect();
+  robot::JointVector q1 = Home();
+  q1[0] += 0.2;
+  q1[5] -= 0.1;
+  const hw::MotionResult r = arm.Execute(Move(Home(), q1, 0.5));
+  EXPECT_EQ(r.status, hw::MotionStatus::kNotReached) << r.message;
+  EXPECT_NE(r.message.find("did not reach the target: joint errors [rad] = -0.2 0 0 0 0 0.1"),
+            std::string::npos)
+      << r.message;
+  // A motion that ends where the arm stands is done.
+  EXPECT_EQ(arm.Execute(Move(Home(), Home(), 0.1)).status, hw::MotionStatus::kDone);
 }
 
 TEST(UrArmTest, ProtectiveStopMidMoveStopsAndIsNotRetried) {

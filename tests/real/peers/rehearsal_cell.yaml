@@ -76,12 +76,13 @@ hardware:
     servo_gain: 300
     stop_decel_rad_s2: 2.0
     start_tolerance_rad: 0.02
+    arrival_tolerance_rad: 0.01   # actual joints vs the target once the arm reports done
     max_joint_speed_rad_s: 0.5    # speed cap: trajectories faster than this are refused
     max_tcp_speed_m_s: 0.25
     joint_min_rad: [-6.2832, -3.1416, -3.1416, -6.2832, -6.2832, -6.2832]
     joint_max_rad: [6.2832, 0.0, 3.1416, 6.2832, 6.2832, 6.2832]
   workspace:                      # MEASURE: box the flange origin must stay in (base frame, m)
-    min_m: [-0.2, -0.8, 0.03]
+    min_m: [-1.0, -0.8, 0.03]     # the twin starts at its home, flange x = -0.688 m
     max_m: [1.1, 0.8, 1.0]
   gripper:
     host: 192.168.1.11            # MEASURE: the gripper's Modbus TCP address

@@ -1,4 +1,4 @@
-#include "ur_controller_peer.h"
+#include "serve/ur_controller_peer.h"
 
 #include <algorithm>
 #include <chrono>
@@ -8,7 +8,10 @@
 #include "real/motion_guard.h"
 #include "real/rtde_protocol.h"
 
-namespace kittwin::real::peers {
+namespace kittwin::serve {
+
+// The protocols served here are the real backend's (src/real): its codecs and sockets.
+using namespace kittwin::real;  // NOLINT(google-build-using-namespace)
 
 using real::rtde::DataType;
 using real::rtde::PackageType;
@@ -66,6 +69,8 @@ bool Contains(const std::vector<std::string>& v, const std::string& s) {
 
 UrControllerPeer::UrControllerPeer(UrPeerOptions options)
     : options_(std::move(options)),
+      rtde_(options_.rtde_port),
+      script_(options_.script_port),
       robot_mode_(options_.robot_mode),
       safety_mode_(options_.safety_mode) {
   if (!options_.model) options_.model = std::make_shared<KinematicArmModel>(options_.q0);
@@ -199,7 +204,8 @@ void UrControllerPeer::Tick(double dt) {
         stale_s_ = 0;
         ++setpoints_;
       } else if (in_int_[27] == 1) {
-        if (!model.busy() && (model.q() - stream_target_).cwiseAbs().maxCoeff() < 0.005) {
+        const bool arrived = (model.q() - stream_target_).cwiseAbs().maxCoeff() < 0.005;
+        if (!model.busy() && (arrived || options_.done_without_arriving)) {
           end_stream(0);
         } else {
           settle_s_ += dt;
@@ -433,4 +439,4 @@ void UrControllerPeer::Serve(real::TcpSocket& c) {
   }
 }
 
-}  // namespace kittwin::real::peers
+}  // namespace kittwin::serve

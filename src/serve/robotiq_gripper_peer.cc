@@ -1,4 +1,4 @@
-#include "robotiq_gripper_peer.h"
+#include "serve/robotiq_gripper_peer.h"
 
 #include <modbus.h>
 #include <netinet/in.h>
@@ -12,7 +12,10 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace kittwin::real::peers {
+namespace kittwin::serve {
+
+// The protocols served here are the real backend's (src/real): its codecs and sockets.
+using namespace kittwin::real;  // NOLINT(google-build-using-namespace)
 
 namespace robotiq = real::robotiq;
 
@@ -89,7 +92,7 @@ hw::GripperStatus SimpleGripperModel::Step(double dt, const robotiq::Request& r)
 
 RobotiqGripperPeer::RobotiqGripperPeer(GripperPeerOptions options) : options_(std::move(options)) {
   if (!options_.model) options_.model = std::make_shared<SimpleGripperModel>(options_.simple);
-  modbus_t* ctx = modbus_new_tcp("127.0.0.1", 0);
+  modbus_t* ctx = modbus_new_tcp("127.0.0.1", options_.port);
   if (!ctx) throw std::runtime_error("modbus_new_tcp failed");
   listen_fd_ = modbus_tcp_listen(ctx, 1);
   if (listen_fd_ < 0) {
@@ -190,4 +193,4 @@ void RobotiqGripperPeer::Loop() {
   }
 }
 
-}  // namespace kittwin::real::peers
+}  // namespace kittwin::serve

@@ -13,10 +13,10 @@
 #include "sim/sim_arm.h"
 #include "sim/sim_clock.h"
 #include "sim/sim_gripper.h"
-#include "robotiq_gripper_peer.h"
-#include "ur_controller_peer.h"
+#include "serve/robotiq_gripper_peer.h"
+#include "serve/ur_controller_peer.h"
 
-namespace kittwin::real::peers {
+namespace kittwin::serve {
 
 class SimArmModel : public ArmModel {
  public:
@@ -53,4 +53,4 @@ class SimGripperModel : public GripperModel {
   bool first_ = true;
 };
 
-}  // namespace kittwin::real::peers
+}  // namespace kittwin::serve

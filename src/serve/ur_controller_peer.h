@@ -1,4 +1,5 @@
-// A test peer that plays a UR controller on 127.0.0.1 for the real arm backend: the RTDE server
+// A peer that plays a UR controller (kittwin serve and the real backend's tests)
+// on 127.0.0.1 for the real arm backend: the RTDE server
 // (protocol v2 byte for byte: version, controller version, output/input recipes with NOT_FOUND and
 // IN_USE, start, pause, data packages at 125 Hz) and the script port (receives URScript programs).
 // When kittwin_control arrives it emulates that program's register protocol (commands, servoj
@@ -19,7 +20,7 @@
 #include "real/tcp_socket.h"
 #include "robot/joint_trajectory.h"
 
-namespace kittwin::real::peers {
+namespace kittwin::serve {
 
 /// What stands behind the peer. Step() is called at 125 Hz from the peer's thread.
 class ArmModel {
@@ -51,6 +52,7 @@ class KinematicArmModel : public ArmModel {
 
 struct UrPeerOptions {
   enum class Fault { kNone, kProtectiveStop, kDropConnection, kSlowPacket };
+  int rtde_port = 0, script_port = 0;        // 0: a free port each
   bool accept_protocol_v2 = true;            // false: answer the version request with "rejected"
   std::vector<std::string> unknown_outputs;  // answered NOT_FOUND
   std::vector<std::string> inputs_in_use;    // answered IN_USE
@@ -61,6 +63,7 @@ struct UrPeerOptions {
   int fault_after_setpoints = 20;  // streamed setpoints before the fault strikes
   double slow_packet_delay_s = 0.4;
   double settle_timeout_s = 2.0;  // after the last setpoint, as kittwin_control's 2 s
+  bool done_without_arriving = false;  // report done once the model is idle, wherever it is
   robot::JointVector q0 = robot::JointVector::Zero();
   std::shared_ptr<ArmModel> model;  // null: a KinematicArmModel at q0
 };
@@ -135,4 +138,4 @@ class UrControllerPeer {
   int setpoints_ = 0;
 };
 
-}  // namespace kittwin::real::peers
+}  // namespace kittwin::serve

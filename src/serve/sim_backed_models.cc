@@ -1,6 +1,9 @@
-#include "sim_backed_models.h"
+#include "serve/sim_backed_models.h"
 
-namespace kittwin::real::peers {
+namespace kittwin::serve {
+
+// The protocols served here are the real backend's (src/real): its codecs and sockets.
+using namespace kittwin::real;  // NOLINT(google-build-using-namespace)
 
 SimArmModel::SimArmModel(sim::SimArm& arm, sim::SimClock& clock, double period_s)
     : arm_(arm), period_s_(period_s) {
@@ -81,4 +84,4 @@ hw::GripperStatus SimGripperModel::Step(double dt, const real::robotiq::Request&
   return gripper_.GetStatus();
 }
 
-}  // namespace kittwin::real::peers
+}  // namespace kittwin::serve

@@ -1,4 +1,5 @@
-// A test peer that plays a Robotiq 3-finger gripper on 127.0.0.1 with libmodbus's own server side
+// A peer that plays a Robotiq 3-finger gripper (kittwin serve, tests)
+// on 127.0.0.1 with libmodbus's own server side
 // (modbus_new_tcp + modbus_tcp_listen + modbus_receive/modbus_reply over a register mapping):
 // function 16 writes the 8 command registers, function 4 reads the 8 status registers, byte layout
 // as the data sheet. A GripperModel turns the request into status (activation sequence, fingers
@@ -16,7 +17,7 @@
 #include "hw/gripper.h"
 #include "real/robotiq_registers.h"
 
-namespace kittwin::real::peers {
+namespace kittwin::serve {
 
 /// Turns the latest request into the gripper's status; Step() is called with the elapsed time.
 class GripperModel {
@@ -48,6 +49,7 @@ struct GripperPeerOptions {
   SimpleGripperModel::Options simple;
   std::shared_ptr<GripperModel> model;     // null: SimpleGripperModel(simple)
   double max_elapsed_per_request_s = 1e9;  // caps the model time advanced per request
+  int port = 0;                            // 0: a free port
 };
 
 class RobotiqGripperPeer {
@@ -83,4 +85,4 @@ class RobotiqGripperPeer {
   real::robotiq::Request request_;
 };
 
-}  // namespace kittwin::real::peers
+}  // namespace kittwin::serve
