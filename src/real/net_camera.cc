@@ -10,6 +10,18 @@ namespace {
 
 constexpr size_t kMaxHeader = 256;
 
+// One line (without the newline) within timeout_s per byte; false on timeout or a long line.
+bool ReadLine(TcpSocket& s, std::string* line, double timeout_s) {
+  line->clear();
+  char c = 0;
+  while (line->size() < kMaxHeader) {
+    if (s.Receive(&c, 1, timeout_s) != 1) return false;
+    if (c == '\n') return true;
+    *line += c;
+  }
+  return false;
+}
+
 // Reads exactly n bytes (true) or fails (false) within timeout_s per read.
 bool ReadExactly(TcpSocket& s, void* out, size_t n, double timeout_s) {
   auto* p = static_cast<uint8_t*>(out);
@@ -53,11 +65,9 @@ bool SendFrame(TcpSocket& socket, const DepthFrame& f) {
 
 DepthFrame ReceiveFrame(TcpSocket& socket, double timeout_s, const std::string& what) {
   std::string header;
-  char c = 0;
-  while (header.size() < kMaxHeader && ReadExactly(socket, &c, 1, timeout_s) && c != '\n') {
-    header += c;
+  if (!ReadLine(socket, &header, timeout_s)) {
+    throw RuntimeFailure(what + ": no frame header within " + std::to_string(timeout_s) + " s");
   }
-  if (c != '\n') throw RuntimeFailure(what + ": no frame header within " + std::to_string(timeout_s) + " s");
   std::istringstream in(header);
   std::string magic;
   int version = 0;
@@ -84,12 +94,30 @@ DepthFrame ReceiveFrame(TcpSocket& socket, double timeout_s, const std::string& 
   return f;
 }
 
+bool SendIntrinsics(TcpSocket& socket, const CameraIntrinsics& K) {
+  std::ostringstream h;
+  h.precision(17);
+  h << "kittwin-intrinsics 1 " << K.width << ' ' << K.height << ' ' << K.fx << ' ' << K.fy << ' '
+    << K.cx << ' ' << K.cy << '\n';
+  return socket.SendAll(h.str());
+}
+
 NetCamera::NetCamera(std::string host, int port, double timeout_s)
     : host_(std::move(host)), port_(port), timeout_s_(timeout_s) {}
 
 void NetCamera::Open() {
   socket_ = TcpSocket::Connect(host_, port_, timeout_s_);
-  K_ = DoCapture().K;
+  const std::string what = "camera tcp:" + host_ + ":" + std::to_string(port_);
+  std::string line, magic;
+  int version = 0;
+  if (!socket_.SendAll(std::string("intrinsics\n")) || !ReadLine(socket_, &line, timeout_s_)) {
+    throw RuntimeFailure(what + ": no answer to the intrinsics request");
+  }
+  std::istringstream in(line);
+  in >> magic >> version >> K_.width >> K_.height >> K_.fx >> K_.fy >> K_.cx >> K_.cy;
+  if (!in || magic != "kittwin-intrinsics" || version != 1 || K_.width <= 0 || K_.height <= 0) {
+    throw RuntimeFailure(what + ": not a kittwin intrinsics answer: '" + line + "'");
+  }
 }
 
 DepthFrame NetCamera::DoCapture() {

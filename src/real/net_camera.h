@@ -1,5 +1,6 @@
 // A depth camera over TCP, for the twin served as a controller (`kittwin serve`): camera.device
-// "tcp:HOST:PORT". One request line "capture\n" gives one frame: a header line
+// "tcp:HOST:PORT". A request line "intrinsics\n" is answered "kittwin-intrinsics 1 W H fx fy cx
+// cy\n" (no frame is taken); "capture\n" gives one frame: a header line
 // "kittwin-frame 1 W H fx fy cx cy timestamp_us depth_bytes rgb_bytes\n" (decimal numbers)
 // then the depth (uint16 little-endian, mm) and the colour (RGB8, may be 0 bytes). The codec is
 // here (one owner); src/serve answers with it. Connect and transfer failures throw RuntimeFailure.
@@ -19,13 +20,15 @@ std::optional<std::pair<std::string, int>> ParseNetCameraDevice(const std::strin
 
 /// Sends one frame as above; false if the peer is gone.
 bool SendFrame(TcpSocket& socket, const DepthFrame& frame);
+/// The answer to "intrinsics"; false if the peer is gone.
+bool SendIntrinsics(TcpSocket& socket, const CameraIntrinsics& K);
 /// Reads one frame as above within timeout_s; throws RuntimeFailure naming `what` otherwise.
 DepthFrame ReceiveFrame(TcpSocket& socket, double timeout_s, const std::string& what);
 
 class NetCamera : public hw::RgbdCamera {
  public:
   NetCamera(std::string host, int port, double timeout_s = 5.0);
-  /// Connects and takes one frame (for the intrinsics). Throws RuntimeFailure.
+  /// Connects and asks for the intrinsics (no frame is taken). Throws RuntimeFailure.
   void Open();
 
  protected:

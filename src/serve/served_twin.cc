@@ -63,9 +63,13 @@ void ServedTwin::CameraLoop(const scene::Scene& scene, Rng sensor_rng) {
       while ((eol = line.find('\n')) != std::string::npos) {
         const std::string request = line.substr(0, eol);
         line.erase(0, eol + 1);
-        if (request != "capture") continue;
-        gone = !real::SendFrame(client, camera.Capture());
-        if (!gone) ++frames_sent_;
+        if (request == "intrinsics") {
+          gone = !real::SendIntrinsics(client, camera.Intrinsics());
+        } else if (request == "capture") {
+          const DepthFrame f = camera.Capture();
+          ++frames_sent_;  // before the send: a client that has the frame sees it counted
+          gone = !real::SendFrame(client, f);
+        }
       }
       if (gone) break;
     }
