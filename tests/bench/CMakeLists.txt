@@ -23,3 +23,7 @@ if(TARGET kittwin_real_test_sim_peers AND EXISTS ${PROJECT_SOURCE_DIR}/src/bench
                    DEPS kittwin_bench kittwin_real_test_sim_peers LABELS integration)
   add_dependencies(real_runner_test kittwin)
 endif()
+kittwin_add_test(compare_test SOURCES compare_test.cc DEPS kittwin_bench)
+if(TARGET kittwin)
+  add_dependencies(compare_test kittwin)
+endif()

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <regex>
+#include <sstream>
 
 #include "bench/results_log.h"
 #include "bench/sim_runner.h"
@@ -51,6 +52,25 @@ TEST(RealRunnerTest, RecordWithoutTruthKeepsTheTaskOutcome) {
   EXPECT_EQ(RecordWithoutTruth(s, a, {}).cause, FailureCause::kPlanner);
   EXPECT_EQ(CauseOf(OperatorVerdict::kInPocket), FailureCause::kNone);
   EXPECT_EQ(CauseOf(OperatorVerdict::kTurned), FailureCause::kAngle);
+}
+
+TEST(RealRunnerTest, TheOperatorAnswersByNumberOrWordAndIsAskedAgain) {
+  EXPECT_EQ(ParseVerdict("1"), OperatorVerdict::kInPocket);
+  EXPECT_EQ(ParseVerdict("  In its   Pocket "), OperatorVerdict::kInPocket);
+  EXPECT_EQ(ParseVerdict("corner"), OperatorVerdict::kCornerOut);
+  EXPECT_EQ(ParseVerdict("5"), OperatorVerdict::kWrongHole);
+  EXPECT_FALSE(ParseVerdict("6").has_value());
+  AttemptRecord r;
+  r.part_name = "block";
+  r.note = "placed at done";
+  std::istringstream in("maybe\nturned\n");
+  std::ostringstream out;
+  EXPECT_EQ(AskOperator(in, out, r), OperatorVerdict::kTurned);
+  EXPECT_NE(out.str().find("'maybe' is none of 1-5"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("1 in its pocket, 2 a corner out, 3 turned, 4 dropped, 5 wrong hole"),
+            std::string::npos);
+  std::istringstream eof("");
+  EXPECT_FALSE(AskOperator(eof, out, r).has_value());  // unscored
 }
 
 TEST(RealRunnerTest, TheTaskOverTheWireWritesItsOwnOutcomes) {

@@ -96,7 +96,9 @@ TEST(ServedTwinTest, KittwinRunDrivesTheServedTwinThroughAWholeIteration) {
     ASSERT_EQ(log.attempts.size(), 1u);
     in_process = log.attempts[0];
   }
-  const std::string cmd = std::string(KITTWIN_BINARY_DIR) + "/kittwin run --yes --scene " +
+  // The operator scores it (--score ask, the answer on a pipe): in its pocket.
+  const std::string cmd = "printf '1\\n' | " + std::string(KITTWIN_BINARY_DIR) +
+                          "/kittwin run --yes --score ask --scene " +
                           cell.string() + " --out " + (d / "wire").string() + " > " +
                           (d / "log.txt").string() + " 2>&1";
   const int rc = std::system(cmd.c_str());
@@ -106,6 +108,11 @@ TEST(ServedTwinTest, KittwinRunDrivesTheServedTwinThroughAWholeIteration) {
   ASSERT_EQ(log.attempts.size(), 1u);
   EXPECT_FALSE(log.iterations[0].broken) << log.iterations[0].error;
   EXPECT_EQ(log.attempts[0].position_error_m, -1);  // kittwin run has no truth
+  EXPECT_EQ(log.attempts[0].cause, bench::FailureCause::kNone) << log.attempts[0].note;
+  EXPECT_NE(log.attempts[0].note.find("operator: in its pocket"), std::string::npos);
+  const auto summary = nlohmann::json::parse(ReadTextFile(d / "wire" / "summary.json"));
+  EXPECT_EQ(summary["overall"]["success"], 1);
+  EXPECT_NE(ReadTextFile(d / "log.txt").find("where is the part?"), std::string::npos);
   EXPECT_GT(twin.motions_executed(), 2);
   EXPECT_GT(twin.frames_sent(), 2);
   // The served twin's truth.
