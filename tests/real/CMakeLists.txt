@@ -11,6 +11,7 @@ if(TARGET kittwin_real)
   kittwin_add_test(motion_guard_test SOURCES motion_guard_test.cc DEPS kittwin_real)
   kittwin_add_test(ur_script_writer_test SOURCES ur_script_writer_test.cc DEPS kittwin_real)
   kittwin_add_test(dry_run_arm_test SOURCES dry_run_arm_test.cc DEPS kittwin_real)
+  kittwin_add_test(interrupt_gate_test SOURCES interrupt_gate_test.cc DEPS kittwin_real)
   kittwin_add_test(robotiq_registers_test SOURCES robotiq_registers_test.cc DEPS kittwin_real)
   if(TARGET kittwin_scene)
     # Also loads scenes/real_cell.example.yaml through the scene loader.
