@@ -193,6 +193,9 @@ RtdeInputs UrArm::Inputs(int32_t id, UrCommand command, const robot::JointVector
 }
 
 std::optional<hw::MotionResult> UrArm::CheckDuringMotion(const RtdeState& s, int32_t id) const {
+  if (command_id_ != id) {  // Stop() from another thread (Ctrl-C) sent a stop command
+    return hw::MotionResult{hw::MotionStatus::kProtectiveStop, "stopped by the host (Stop())"};
+  }
   if (s.safety_mode != kSafetyNormal) {
     return hw::MotionResult{hw::MotionStatus::kProtectiveStop,
                         "the controller reports safety mode " + SafetyModeName(s.safety_mode)};
