@@ -5,3 +5,4 @@ kittwin_add_test(task_layering_test SOURCES task_layering_test.cc DEPS kittwin_c
 kittwin_add_test(order_test SOURCES order_test.cc DEPS kittwin_task)
 kittwin_add_test(place_test SOURCES place_test.cc DEPS kittwin_task)
 kittwin_add_test(obstacles_test SOURCES obstacles_test.cc DEPS kittwin_task)
+kittwin_add_test(planning_motion_test SOURCES planning_motion_test.cc DEPS kittwin_task LABELS integration)
