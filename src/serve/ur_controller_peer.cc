@@ -199,10 +199,12 @@ void UrControllerPeer::Tick(double dt) {
     } else {
       const int32_t seq = in_int_[26];
       if (seq != stream_seq_) {
+        // Count the sequence's advance, not this tick: a loaded machine can run two host
+        // setpoints between two ticks of this thread, and the host still wrote both.
+        setpoints_ += seq - stream_seq_;
         stream_seq_ = seq;
         stream_target_ = input_target();
         stale_s_ = 0;
-        ++setpoints_;
       } else if (in_int_[27] == 1) {
         const bool arrived = (model.q() - stream_target_).cwiseAbs().maxCoeff() < 0.005;
         if (!model.busy() && (arrived || options_.done_without_arriving)) {

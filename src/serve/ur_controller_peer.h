@@ -87,7 +87,7 @@ class UrControllerPeer {
   std::vector<PeerCommand> commands() const;  // every command id the host wrote
   std::vector<std::string> programs() const;  // every program received on the script port
   std::vector<uint16_t> requested_versions() const;
-  int setpoints() const;  // servoj stream setpoints taken
+  int setpoints() const;  // servoj stream setpoints the host wrote (sequence advances)
   bool fault_struck() const { return fault_struck_; }
   robot::JointVector q() const;
   int32_t safety_mode() const;
