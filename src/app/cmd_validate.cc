@@ -1,14 +1,21 @@
-// `kittwin validate --scene FILE`: loads a scene strictly and prints what it holds (parts, box
-// and pockets, camera, areas, views, stage parameters). A bad scene is an InputError: its message
-// (file, key, value) goes to stderr and the exit code is 2.
+// `kittwin validate --scene FILE [--strategy S] [--seed N]`: loads a scene strictly, prints what it
+// holds (parts, box and pockets, camera, areas, views, stage parameters), then runs every check a
+// benchmark run makes before its first iteration (bench::CheckSceneForRun), for both strategies
+// unless one is named. A bad scene is an InputError: its message (file, key, value) goes to
+// stderr and the exit code is 2.
 #include <cmath>
 #include <cstdio>
 #include <string>
 
 #include "app/command.h"
+#include "bench/bench_cli.h"
 #include "geometry/mesh_builders.h"
 #include "geometry/polygon_ops.h"
 #include "scene/scene.h"
+
+#ifdef KITTWIN_HAVE_SIM_BENCH
+#include "bench/scene_check.h"
+#endif
 
 namespace kittwin::app {
 namespace {
@@ -26,9 +33,15 @@ void PrintParams(const char* name, const ParamSet& p) {
 
 RunFn Setup(CLI::App& app) {
   auto file = std::make_shared<std::string>();
+  auto strategy = std::make_shared<std::string>();
+  auto seed_text = std::make_shared<std::string>();
   app.add_option("--scene", *file, "Scene file (YAML)")->required();
-  return [file]() {
+  app.add_option("--strategy", *strategy, "Check for this strategy only (default: both)")
+      ->check(CLI::IsMember({"paper", "improved"}));
+  app.add_option("--seed", *seed_text, "Check the layout of this seed (default: the scene's)");
+  return [file, strategy, seed_text]() {
     const scene::Scene s = scene::LoadScene(*file);
+    const uint64_t seed = seed_text->empty() ? s.seed : bench::ParseSeed(*seed_text);
     std::printf("scene %s (%s): seed %llu, %d iterations, backend %s\n", s.name.c_str(),
                 s.file.string().c_str(), static_cast<unsigned long long>(s.seed), s.iterations,
                 s.backend.c_str());
@@ -102,6 +115,15 @@ RunFn Setup(CLI::App& app) {
     PrintParams("planning", s.planning);
     PrintParams("physics", s.physics);
     PrintParams("hardware", s.hardware);
+#ifdef KITTWIN_HAVE_SIM_BENCH
+    for (const char* st : {"paper", "improved"}) {
+      if (!strategy->empty() && *strategy != st) continue;
+      bench::CheckSceneForRun(s, st, seed);
+      std::printf("checked for a run of --strategy %s, seed %llu: parameters, URDFs, the views "
+                  "and the reach of the areas, iteration 0's layout\n",
+                  st, static_cast<unsigned long long>(seed));
+    }
+#endif
     std::printf("ok\n");
     return 0;
   };

@@ -5,7 +5,7 @@ set(KITTWIN_BENCH_SOURCES attempt_record.cc results_log.cc summary.cc svg_plot.c
 set(KITTWIN_BENCH_DEPS kittwin_common nlohmann_json::nlohmann_json CLI11::CLI11)
 if(TARGET kittwin_sim AND TARGET kittwin_task AND TARGET kittwin_scene
    AND EXISTS ${PROJECT_SOURCE_DIR}/src/sim/sim_camera.cc)
-  list(APPEND KITTWIN_BENCH_SOURCES cell_from_scene.cc scoring.cc timed_ports.cc
+  list(APPEND KITTWIN_BENCH_SOURCES cell_from_scene.cc scene_check.cc scoring.cc timed_ports.cc
        iteration_pictures.cc iteration_scorer.cc outside_video.cc sim_runner.cc)
   list(APPEND KITTWIN_BENCH_DEPS kittwin_sim kittwin_task kittwin_scene kittwin_vision
        kittwin_render kittwin_geometry)

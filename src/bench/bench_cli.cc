@@ -1,13 +1,38 @@
 #include "bench/bench_cli.h"
 
+#include <cerrno>
+#include <cstdlib>
+
 #include "common/error.h"
 
 namespace kittwin::bench {
 
+uint64_t ParseSeed(const std::string& text) {
+  const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+  errno = 0;
+  char* end = nullptr;
+  const unsigned long long v = digits ? std::strtoull(text.c_str(), &end, 10) : 0;
+  if (!digits || errno != 0 || *end != '\0') {
+    throw InputError("option --seed: value '" + text +
+                     "' is not a non-negative integer below 2^64 (18446744073709551616)");
+  }
+  return static_cast<uint64_t>(v);
+}
+
 void AddBenchOptions(CLI::App& app, BenchCli& cli, const std::vector<std::string>& strategies) {
   app.add_option("--scene", cli.scene, "Scene file (YAML)")->required();
   app.add_option("--iterations", cli.iterations, "Iterations (default: the scene's, else 50)");
-  app.add_option("--seed", cli.seed, "Seed of the run (default: the scene's)");
+  app.add_option("--seed", cli.seed, "Seed of the run (default: the scene's)")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            try {
+              ParseSeed(text);
+            } catch (const InputError& e) {
+              return e.what();
+            }
+            return "";
+          },
+          "UINT64"));
   app.add_option("--strategy", cli.strategy, "Kitting strategy")
       ->check(CLI::IsMember(strategies));
   app.add_option("--jobs", cli.jobs, "Worker processes (results do not depend on it)")

@@ -25,6 +25,10 @@ struct BenchCli {
   std::vector<std::string> set;      // strategy/vision/planning overrides "section.key=value"
 };
 
+/// A seed as given on the command line: a non-negative decimal integer below 2^64, as the scene
+/// file's `seed:` key; InputError naming the option and value otherwise (never wrapped).
+uint64_t ParseSeed(const std::string& text);
+
 /// Adds bench's options to `app`, storing into `cli`.
 void AddBenchOptions(CLI::App& app, BenchCli& cli, const std::vector<std::string>& strategies);
 

@@ -7,6 +7,7 @@
 #include "bench/iteration_pictures.h"
 #include "bench/iteration_scorer.h"
 #include "bench/outside_video.h"
+#include "bench/scene_check.h"
 #include "bench/timed_ports.h"
 #include "common/log.h"
 #include "render/renderer.h"
@@ -87,11 +88,8 @@ SimIterationRunner::SimIterationRunner(const scene::Scene& scene, const SimRunne
   impl_->arm = robot::LoadUrdf(scene.arm_urdf);
   impl_->gripper = robot::LoadUrdf(scene.gripper_urdf);
   impl_->world_options = physics::WorldOptions::FromParams(scene.physics);
-  // Check every stage's parameters once, before the first iteration.
-  task::StrategyParams::FromParamSet(options.strategy, scene.strategy);
-  task::VisionPerception check_vision(scene.vision);
-  const task::CellDescription cell = CellFromScene(scene);
-  task::PlanningMotion check_motion(cell);
+  // Everything `kittwin validate` checks, once, before the first iteration.
+  CheckSceneForRun(scene, options.strategy, options.seed);
 }
 
 SimIterationRunner::~SimIterationRunner() = default;

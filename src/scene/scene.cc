@@ -1,5 +1,6 @@
 #include "scene/scene.h"
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <sstream>
 
@@ -156,6 +157,7 @@ Scene LoadScene(const std::filesystem::path& path, const LoadOptions& options) {
   {
     const YamlReader c = root.Map("camera");
     CameraSpec& cam = s.camera;
+    c.Expect({"width_px", "height_px", "fx_px", "fy_px", "cx_px", "cy_px"});
     cam.K.width = c.Int("width_px", 16, 8192);
     cam.K.height = c.Int("height_px", 16, 8192);
     cam.K.fx = c.Double("fx_px", 10.0, 1e5);
@@ -223,6 +225,15 @@ Scene LoadScene(const std::filesystem::path& path, const LoadOptions& options) {
   };
   on_table(s.parts_area, "parts_area");
   on_table(s.box_area, "box_area");
+  const Eigen::AlignedBox2d parts_box(s.parts_area.min_xy, s.parts_area.max_xy);
+  const Eigen::AlignedBox2d box_box(s.box_area.min_xy, s.box_area.max_xy);
+  if (!parts_box.intersection(box_box).isEmpty() &&
+      (parts_box.intersection(box_box).sizes().array() > 1e-9).all()) {
+    const Eigen::AlignedBox2d o = parts_box.intersection(box_box);
+    throw InputError(path.string() + ": box_area: overlaps parts_area in [" + Num(o.min().x()) +
+                     ", " + Num(o.max().x()) + "] x [" + Num(o.min().y()) + ", " +
+                     Num(o.max().y()) + "] m (parts would be laid under the box)");
+  }
   const Eigen::Vector2d box_ext = TurnedExtents(s.box.size_m.x(), s.box.size_m.y(),
                                                 s.box_area.yaw_min_rad, s.box_area.yaw_max_rad);
   const Eigen::Vector2d box_room = s.box_area.max_xy - s.box_area.min_xy;

@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <map>
 #include <sstream>
 
 #include "common/error.h"
@@ -32,11 +33,39 @@ std::string Num(double v) {
   return ss.str();
 }
 
+// Throws InputError for the first key that appears twice in one map (yaml-cpp keeps the first).
+void RejectDuplicateKeys(const YAML::Node& n, const std::filesystem::path& file) {
+  if (n.IsSequence()) {
+    for (const YAML::Node& e : n) RejectDuplicateKeys(e, file);
+    return;
+  }
+  if (!n.IsMap()) return;
+  std::map<std::string, int> line_of;
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    const std::string key = it->first.Scalar();
+    const int line = it->first.Mark().line + 1;
+    const auto [where, fresh] = line_of.emplace(key, line);
+    if (!fresh) {
+      throw InputError(file.string() + ":" + std::to_string(line) + ": key '" + key +
+                       "' is given twice (first at line " + std::to_string(where->second) +
+                       "); give it once");
+    }
+    RejectDuplicateKeys(it->second, file);
+  }
+}
+
 }  // namespace
 
 YamlReader YamlReader::Open(const std::filesystem::path& file) {
   if (!std::filesystem::is_regular_file(file)) {
     throw InputError(file.string() + ": file not found");
+  }
+  std::error_code ec;
+  const uintmax_t bytes = std::filesystem::file_size(file, ec);
+  if (!ec && bytes > kMaxFileBytes) {
+    throw InputError(file.string() + ": the file has " + std::to_string(bytes) +
+                     " bytes, more than a scene or part set needs (at most " +
+                     std::to_string(kMaxFileBytes) + ")");
   }
   YAML::Node root;
   try {
@@ -51,6 +80,7 @@ YamlReader YamlReader::Open(const std::filesystem::path& file) {
     throw InputError(file.string() + ": the file must hold a YAML map of keys, not " +
                      TypeName(root));
   }
+  RejectDuplicateKeys(root, file);
   return YamlReader(root, "", file);
 }
 
@@ -58,7 +88,12 @@ YamlReader::YamlReader(YAML::Node node, std::string path, std::filesystem::path 
     : node_(std::move(node)),
       path_(std::move(path)),
       file_(std::make_shared<const std::filesystem::path>(std::move(file))),
-      read_(std::make_shared<std::set<std::string>>()) {}
+      read_(std::make_shared<std::set<std::string>>()),
+      expected_(std::make_shared<std::set<std::string>>()) {}
+
+void YamlReader::Expect(const std::vector<std::string>& keys) const {
+  expected_->insert(keys.begin(), keys.end());
+}
 
 std::string YamlReader::WhereOf(const YAML::Node& n) const {
   std::string s = file_->string();
@@ -127,7 +162,7 @@ YAML::Node YamlReader::Get(const std::string& key) const {
     if (node_.IsMap()) {
       for (auto it = node_.begin(); it != node_.end(); ++it) {
         const std::string k = it->first.as<std::string>();
-        if (!read_->count(k) && EditDistance(k, key) <= 2) {
+        if (!read_->count(k) && !expected_->count(k) && EditDistance(k, key) <= 2) {
           hint = " (found unknown key '" + k + "' at line " +
                  std::to_string(it->first.Mark().line + 1) + " with value '" +
                  ValueText(it->second) + "': misspelt?)";

@@ -19,8 +19,11 @@ namespace kittwin::scene {
 
 class YamlReader {
  public:
-  /// Parses `file` (InputError if missing or malformed) and returns a reader on its root map.
+  /// Parses `file` and returns a reader on its root map. InputError if it is missing, larger
+  /// than kMaxFileBytes (refused before parsing), malformed, or has a key twice in one map
+  /// (naming both lines).
   static YamlReader Open(const std::filesystem::path& file);
+  static constexpr uintmax_t kMaxFileBytes = 4u << 20;
 
   YamlReader(YAML::Node node, std::string path, std::filesystem::path file);
 
@@ -61,6 +64,9 @@ class YamlReader {
   /// A path resolved against the file's directory, not checked.
   std::filesystem::path PathValue(const std::string& key) const;
 
+  /// Declares keys of this map that are read further on: a missing required key's hint never
+  /// takes one of them for a misspelling of it.
+  void Expect(const std::vector<std::string>& keys) const;
   /// Marks `key` as read without reading it (a section handled elsewhere).
   void Touch(const std::string& key) const;
   /// Throws InputError for the first key of this map that nothing read.
@@ -83,6 +89,7 @@ class YamlReader {
   std::string path_;
   std::shared_ptr<const std::filesystem::path> file_;
   std::shared_ptr<std::set<std::string>> read_;
+  std::shared_ptr<std::set<std::string>> expected_;
 };
 
 /// Flattens a YAML map into dotted keys (nested maps "a.b", scalar sequences "0.1,0.2"), with
