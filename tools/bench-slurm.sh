@@ -6,10 +6,13 @@
 #   (Slurm runs this script itself as `bench-slurm.sh task SHARDS OUT ...` and `... merge SHARDS OUT`.)
 #
 # Environment: KITTWIN (the program, default build/kittwin next to this script); extra sbatch
-# options in SBATCH_ARGS (e.g. "--partition=cpu --time=01:00:00").
+# options in SBATCH_ARGS (e.g. "--partition=cpu --time=01:00:00"), given last so that they win.
+# Logs: OUT/logs/task-JOB_K.log (appended to when a task is requeued) and OUT/logs/merge-JOB.log.
+# A task that fails cancels the merge (no merge left pending); once the task is requeued
+# (`scontrol requeue JOB_K`) and done, merge by hand: tools/bench-slurm.sh merge SHARDS OUT.
+# `kittwin merge` exits 4 while shards lack iterations.
 #SBATCH --job-name=kittwin-bench
 #SBATCH --cpus-per-task=1
-#SBATCH --output=kittwin-bench-%A_%a.log
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 # Under sbatch the script is a copy in the spool directory: KITTWIN must then be absolute.
@@ -25,15 +28,20 @@ shift 3
 case "$shards" in '' | *[!0-9]* | 0) echo "bench-slurm: SHARDS must be a positive integer" >&2; exit 2 ;; esac
 case "$mode" in
   submit)
-    mkdir -p "$out"
+    mkdir -p "$out/logs"
+    out=$(readlink -f "$out")
     kittwin_abs=$(readlink -f "$kittwin")
     # shellcheck disable=SC2086
-    array=$(sbatch --parsable ${SBATCH_ARGS:-} --array=0-$((shards - 1)) \
+    array=$(sbatch --parsable --open-mode=append --output="$out/logs/task-%A_%a.log" \
+      ${SBATCH_ARGS:-} --array=0-$((shards - 1)) \
       --export=ALL,KITTWIN="$kittwin_abs" "$0" task "$shards" "$out" "$@")
+    array=${array%%;*}  # --parsable prints "id" or "id;cluster"
     # shellcheck disable=SC2086
-    sbatch ${SBATCH_ARGS:-} --dependency=afterok:"$array" --export=ALL,KITTWIN="$kittwin_abs" \
-      "$0" merge "$shards" "$out"
-    echo "bench-slurm: submitted array $array ($shards shards) and its merge into $out" ;;
+    merge=$(sbatch --parsable --open-mode=append --output="$out/logs/merge-%j.log" \
+      --kill-on-invalid-dep=yes ${SBATCH_ARGS:-} --dependency=afterok:"$array" \
+      --export=ALL,KITTWIN="$kittwin_abs" "$0" merge "$shards" "$out")
+    merge=${merge%%;*}
+    echo "bench-slurm: submitted array $array ($shards shards) and its merge $merge into $out" ;;
   task)
     k=${SLURM_ARRAY_TASK_ID:?task mode runs inside a Slurm array job}
     # --resume: a requeued task continues where it was cut.

@@ -1,6 +1,7 @@
 // `kittwin bench`: the headless benchmark (docs/benchmark.md). Loads the scene, checks every
 // stage's parameters, then runs the iterations (in worker processes with --jobs) and writes the
-// results into --out. Bad arguments or a bad scene: a message and exit code 2.
+// results into --out. Bad arguments or a bad scene: a message and exit code 2; exit codes 3
+// (iterations broke) and 130 (Ctrl-C; go on with --resume) as RunBench's (docs/benchmark.md).
 #include <cstdio>
 #include <memory>
 
@@ -10,6 +11,7 @@
 
 #ifdef KITTWIN_HAVE_SIM_BENCH
 #include "bench/cell_from_scene.h"
+#include "bench/scene_check.h"
 #include "bench/sim_runner.h"
 #include "scene/scene.h"
 #endif
@@ -23,6 +25,7 @@ RunFn SetupBench(CLI::App& app) {
   return [cli]() -> int {
 #ifdef KITTWIN_HAVE_SIM_BENCH
     scene::Scene s = scene::LoadScene(cli->scene);
+    bench::CheckOverridesAreRead(s, cli->strategy, cli->set);
     bench::ApplyOverrides(s, cli->set);
     const uint64_t seed = cli->seed.value_or(s.seed);
     const int iterations = cli->iterations.value_or(s.iterations > 1 ? s.iterations : 50);
@@ -34,10 +37,7 @@ RunFn SetupBench(CLI::App& app) {
     ro.strategy = cli->strategy;
     ro.seed = seed;
     bench::SimIterationRunner runner(s, ro);
-    const int rc = bench::RunBench(o, &runner);
-    std::printf("kittwin bench: %s/report.md (summary.json, attempts.jsonl, timing.json)\n",
-                cli->out.c_str());
-    return rc;
+    return bench::RunBench(o, &runner);
 #else
     throw RuntimeFailure("kittwin bench: this build has no simulated cell (src/sim)");
 #endif

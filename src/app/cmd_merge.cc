@@ -1,5 +1,7 @@
-// `kittwin merge DIR... --out DIR`: joins shard directories of one benchmark run (kittwin bench
-// --shard K/N) into the files a single run gives. Shards of different runs: exit code 2.
+// `kittwin merge DIR... --out DIR [--force] [--partial]`: joins shard directories of one
+// benchmark run (kittwin bench --shard K/N) into the files a single run gives. Shards of
+// different runs, or an --out holding another run without --force: exit code 2. Missing
+// iterations: exit code 4 unless --partial; broken ones: 3 (docs/benchmark.md).
 #include <cstdio>
 #include <memory>
 
@@ -12,13 +14,14 @@ namespace {
 RunFn SetupMerge(CLI::App& app) {
   auto dirs = std::make_shared<std::vector<std::string>>();
   auto out = std::make_shared<std::string>();
+  auto opts = std::make_shared<bench::MergeOptions>();
   app.add_option("dirs", *dirs, "Shard result directories")->required();
   app.add_option("--out", *out, "Merged result directory")->required();
-  return [dirs, out]() -> int {
+  app.add_flag("--force", opts->force, "Overwrite an --out that holds a different run");
+  app.add_flag("--partial", opts->partial, "Accept shards that lack some iterations (exit 0)");
+  return [dirs, out, opts]() -> int {
     std::vector<std::filesystem::path> paths(dirs->begin(), dirs->end());
-    bench::MergeRuns(paths, *out);
-    std::printf("kittwin merge: %zu directories into %s/report.md\n", paths.size(), out->c_str());
-    return 0;
+    return bench::MergeRuns(paths, *out, *opts);
   };
 }
 

@@ -4,7 +4,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "common/error.h"
 #include "common/file_io.h"
+#include "common/log.h"
 #include "vision/debug_draw.h"
 
 namespace kittwin::bench {
@@ -67,10 +69,22 @@ void IterationPictures::SavePlacedBox(render::Renderer& renderer,
   Save(ViewBgr(v), "placed_box.png");
 }
 
+bool SavePng(const fs::path& path, const cv::Mat& bgr) {
+  std::vector<uint8_t> png;
+  try {
+    if (!cv::imencode(".png", bgr, png)) throw RuntimeFailure("cannot encode the picture");
+    WriteFileAtomic(path, std::string(png.begin(), png.end()));
+  } catch (const std::exception& e) {
+    KITTWIN_LOG(kWarn, "picture " << path.string() << " not written: " << e.what());
+    return false;
+  }
+  return true;
+}
+
 void IterationPictures::Save(const cv::Mat& bgr, const std::string& name) {
   const fs::path rel = picture_dir_ / name;
   EnsureDirectory((run_dir_ / rel).parent_path());
-  if (cv::imwrite((run_dir_ / rel).string(), bgr)) written_.push_back(rel.string());
+  if (SavePng(run_dir_ / rel, bgr)) written_.push_back(rel.string());
 }
 
 void IterationPictures::DrawOverviews() {

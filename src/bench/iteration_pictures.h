@@ -21,6 +21,9 @@ namespace kittwin::bench {
 cv::Mat ColourBgr(const DepthFrame& f);
 /// A rendered view's colour as BGR.
 cv::Mat ViewBgr(const render::RenderedView& v);
+/// Writes `bgr` as a PNG at `path` (WriteFileAtomic). A picture is an extra: one that cannot be
+/// written (a full disk) is named in a warning, leaves no partial file, and false is returned.
+bool SavePng(const std::filesystem::path& path, const cv::Mat& bgr);
 
 class IterationPictures : public task::TaskObserver {
  public:

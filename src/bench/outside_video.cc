@@ -74,7 +74,7 @@ void OutsideVideo::OnStep(double t) {
   }
   char name[32];
   std::snprintf(name, sizeof(name), "%05d.png", frames_++);
-  cv::imwrite((dir_ / name).string(), bgr);
+  SavePng(dir_ / name, bgr);
 }
 
 }  // namespace kittwin::bench

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <csignal>
 #include <cstring>
 #include <set>
 #include <thread>
@@ -70,11 +71,45 @@ Shard ReadShard(const fs::path& dir) {
   return ParseShard(j["shard"].get<std::string>());
 }
 
+// Ctrl-C: the first SIGINT lets the attempt in progress end, drops its iteration (a resumed run
+// does it again) and stops the run; a second one ends the process at once.
+volatile std::sig_atomic_t g_interrupts = 0;
+
+extern "C" void OnInterrupt(int) {
+  g_interrupts = g_interrupts + 1;
+  if (g_interrupts >= 2) {
+    ::signal(SIGINT, SIG_DFL);
+    ::raise(SIGINT);
+  }
+}
+
+// Thrown through the iteration by the sink when an attempt ends after an interrupt; not a
+// std::exception, so that only RunSerial's boundary takes it (it is not a broken iteration).
+struct Interrupted {};
+
+class InterruptHandler {
+ public:
+  InterruptHandler() {
+    g_interrupts = 0;
+    struct sigaction sa {};
+    sa.sa_handler = OnInterrupt;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESTART;
+    ::sigaction(SIGINT, &sa, &old_);
+  }
+  ~InterruptHandler() { ::sigaction(SIGINT, &old_, nullptr); }
+  static bool Interrupted() { return g_interrupts > 0; }
+
+ private:
+  struct sigaction old_ {};
+};
+
 class LogSink : public AttemptSink {
  public:
   LogSink(RunLogWriter& writer, int iteration, std::function<void(const AttemptRecord&)> on_record)
       : writer_(writer), iteration_(iteration), on_record_(std::move(on_record)) {}
   void Record(const AttemptRecord& attempt) override {
+    if (InterruptHandler::Interrupted()) throw Interrupted{};
     AttemptRecord a = attempt;
     a.iteration = iteration_;
     a.order = static_cast<int>(recorded_.size());
@@ -166,6 +201,55 @@ struct Counts {
   }
 };
 
+// Runs iteration i into `writer` and returns its record. Throws Interrupted (the iteration is
+// then incomplete in the log and a resumed run does it again).
+IterationRecord RunIteration(const BenchOptions& o, IterationRunner& runner, RunLogWriter& writer,
+                             int i, const std::function<void(const AttemptRecord&)>& on_record) {
+  const int parts = static_cast<int>(o.info.part_names.size());
+  LogSink sink(writer, i, on_record);
+  IterationRecord rec;
+  rec.iteration = i;
+  const fs::path picture_dir = i < o.picture_iterations
+                                   ? fs::path("pictures") / ("iteration_" + std::to_string(i))
+                                   : fs::path();
+  const auto t0 = std::chrono::steady_clock::now();
+  // The one place besides main() where exceptions are caught: a broken iteration is recorded
+  // with its error and the run goes on.
+  try {
+    IterationOutcome out = runner.Run(i, o.out_dir, picture_dir, sink);
+    rec.sim_s = out.sim_s;
+    rec.timing_s = out.timing_s;
+    rec.pictures = out.pictures;
+    rec.disturbed = out.disturbed;
+  } catch (const Interrupted&) {
+    throw;
+  } catch (const std::exception& e) {
+    rec.broken = true;
+    rec.error = e.what();
+  } catch (...) {
+    rec.broken = true;
+    rec.error = "unknown exception";
+  }
+  if (rec.broken) KITTWIN_LOG(kWarn, "iteration " << i << " broken: " << rec.error);
+  // Parts the iteration did not get to are recorded too, so every iteration has one attempt
+  // per part: broken when it threw, other when the runner skipped them.
+  std::set<int> seen;
+  for (const auto& a : sink.recorded()) seen.insert(a.part);
+  for (int p = 0; p < parts; ++p) {
+    if (seen.count(p)) continue;
+    AttemptRecord a;
+    a.part = p;
+    a.part_name = o.info.part_names[p];
+    a.cause = rec.broken ? FailureCause::kBroken : FailureCause::kOther;
+    a.note = rec.broken ? rec.error : "not attempted";
+    sink.Record(a);
+  }
+  rec.attempts = static_cast<int>(sink.recorded().size());
+  rec.wall_s = Seconds(t0);
+  writer.Append(rec);
+  return rec;
+}
+
 int RunSerial(const BenchOptions& o, IterationRunner& runner, const RunLog& done,
               std::chrono::steady_clock::time_point start) {
   const fs::path log_path = o.out_dir / "attempts.jsonl";
@@ -175,60 +259,26 @@ int RunSerial(const BenchOptions& o, IterationRunner& runner, const RunLog& done
   Counts counts;
   for (const auto& a : done.attempts) counts.Add(a);
   int done_count = static_cast<int>(done.iterations.size());
-  {
+  bool interrupted = false;
+  try {
     RunLogWriter writer(log_path);
     for (int i = 0; i < o.info.iterations; ++i) {
       if (!o.shard.Contains(i) || done.HasIteration(i)) continue;
+      if (InterruptHandler::Interrupted()) throw Interrupted{};
       progress.Update(done_count, 0, counts.success, counts.counted);
-      LogSink sink(writer, i, [&](const AttemptRecord& a) {
+      int placed = 0;
+      const IterationRecord rec = RunIteration(o, runner, writer, i, [&](const AttemptRecord& a) {
         counts.Add(a);
+        placed += a.success() ? 1 : 0;
         progress.Update(done_count, a.order + 1, counts.success, counts.counted);
       });
-      IterationRecord rec;
-      rec.iteration = i;
-      const fs::path picture_dir = i < o.picture_iterations
-                                       ? fs::path("pictures") / ("iteration_" + std::to_string(i))
-                                       : fs::path();
-      const auto t0 = std::chrono::steady_clock::now();
-      // The one place besides main() where exceptions are caught: a broken iteration is recorded
-      // with its error and the run goes on.
-      try {
-        IterationOutcome out = runner.Run(i, o.out_dir, picture_dir, sink);
-        rec.sim_s = out.sim_s;
-        rec.timing_s = out.timing_s;
-        rec.pictures = out.pictures;
-        rec.disturbed = out.disturbed;
-      } catch (const std::exception& e) {
-        rec.broken = true;
-        rec.error = e.what();
-      } catch (...) {
-        rec.broken = true;
-        rec.error = "unknown exception";
-      }
-      if (rec.broken) KITTWIN_LOG(kWarn, "iteration " << i << " broken: " << rec.error);
-      // Parts the iteration did not get to are recorded too, so every iteration has one attempt
-      // per part: broken when it threw, other when the runner skipped them.
-      std::set<int> seen;
-      for (const auto& a : sink.recorded()) seen.insert(a.part);
-      for (int p = 0; p < parts; ++p) {
-        if (seen.count(p)) continue;
-        AttemptRecord a;
-        a.part = p;
-        a.part_name = o.info.part_names[p];
-        a.cause = rec.broken ? FailureCause::kBroken : FailureCause::kOther;
-        a.note = rec.broken ? rec.error : "not attempted";
-        sink.Record(a);
-      }
-      rec.attempts = static_cast<int>(sink.recorded().size());
-      rec.wall_s = Seconds(t0);
-      writer.Append(rec);
-      ++done_count;
-      int placed = 0;
-      for (const auto& a : sink.recorded()) placed += a.success() ? 1 : 0;
-      progress.IterationDone(i, placed, rec.attempts, rec.broken, done_count);
+      progress.IterationDone(i, placed, rec.attempts, rec.broken, ++done_count);
     }
+  } catch (const Interrupted&) {
+    interrupted = true;
   }
   progress.Finish();
+  if (interrupted) return kExitInterrupted;
   const RunLog log = ReadRunLog(log_path);
   WriteResults(o.out_dir, o.info, log, {Seconds(start), 1});
   return 0;
@@ -277,6 +327,8 @@ int RunParallel(const BenchOptions& o, const RunLog& done,
       // Only async-signal-safe calls between fork and exec. A worker dies with its parent.
       ::prctl(PR_SET_PDEATHSIG, SIGTERM);
       if (::getppid() != parent) ::_exit(127);
+      // Its own process group: a Ctrl-C reaches the parent only, which passes it on once.
+      ::setpgid(0, 0);
       const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
       if (fd >= 0) {
         ::dup2(fd, STDOUT_FILENO);
@@ -292,7 +344,13 @@ int RunParallel(const BenchOptions& o, const RunLog& done,
   const int parts = static_cast<int>(o.info.part_names.size());
   ProgressDisplay progress(StyleFor(o.progress), ShardSize(o.shard, o.info.iterations), parts);
   int reported = -1;
+  std::sig_atomic_t forwarded = 0;
   for (;;) {
+    if (g_interrupts > forwarded) {
+      forwarded = g_interrupts;
+      for (const Worker& w : workers)
+        if (w.running) ::kill(w.pid, SIGINT);
+    }
     int running = 0;
     for (Worker& w : workers) {
       if (!w.running) continue;
@@ -321,10 +379,13 @@ int RunParallel(const BenchOptions& o, const RunLog& done,
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
   }
   progress.Finish();
+  if (InterruptHandler::Interrupted()) return kExitInterrupted;
   int rc = 0;
   RunLog all;
   for (const Worker& w : workers) {
-    if (!WIFEXITED(w.status) || WEXITSTATUS(w.status) != 0) {
+    // A worker with broken iterations exits 3: they are counted from the merged log.
+    const int code = WIFEXITED(w.status) ? WEXITSTATUS(w.status) : -1;
+    if (code != 0 && code != kExitBroken) {
       std::fprintf(stderr, "kittwin bench: worker %s (shard %s) failed (%s %d); see %s\n",
                    w.dir.filename().c_str(), w.shard.ToString().c_str(),
                    WIFEXITED(w.status) ? "exit code" : "signal",
@@ -342,6 +403,31 @@ int RunParallel(const BenchOptions& o, const RunLog& done,
   return rc;
 }
 
+// The run's last line, and its exit code: interrupted (how to go on), or how many iterations
+// ran and broke (kExitBroken when some did, unless a worker failed: 1).
+int EndOfRun(const BenchOptions& o, int rc) {
+  const int total = ShardSize(o.shard, o.info.iterations);
+  if (rc == kExitInterrupted) {
+    const RunLog done = Filter(GatherDone(o.out_dir), o.shard, o.info.iterations);
+    std::string cmd = "kittwin";
+    for (const std::string& a : o.worker_args) cmd += " " + a;
+    cmd += " --out " + o.out_dir.string() + " --jobs " + std::to_string(o.jobs);
+    if (o.shard.count > 1) cmd += " --shard " + o.shard.ToString();
+    std::printf("kittwin bench: interrupted: %zu of %d iterations complete in %s (kept); "
+                "continue with the same command and --resume:\n  %s --resume\n",
+                done.iterations.size(), total, o.out_dir.c_str(), cmd.c_str());
+    return rc;
+  }
+  const RunLog log = ReadRunLog(o.out_dir / "attempts.jsonl");
+  int broken = 0;
+  for (const auto& r : log.iterations) broken += r.broken ? 1 : 0;
+  if (rc == 0 && broken > 0) rc = kExitBroken;
+  std::printf("kittwin bench: %s/report.md (summary.json, attempts.jsonl, timing.json): "
+              "%zu of %d iterations ran, %d broken\n",
+              o.out_dir.c_str(), log.iterations.size(), total, broken);
+  return rc;
+}
+
 }  // namespace
 
 int RunBench(const BenchOptions& o, IterationRunner* runner) {
@@ -355,7 +441,7 @@ int RunBench(const BenchOptions& o, IterationRunner* runner) {
                      " must be at least 1");
   }
   if (o.info.part_names.empty()) throw InputError(o.info.scene + ": the scene has no parts");
-  if (o.jobs == 1 && runner == nullptr) {
+  if (runner == nullptr && (o.jobs == 1 || ShardSize(o.shard, o.info.iterations) == 1)) {
     throw RuntimeFailure("RunBench: no iteration runner for a single-process run");
   }
   EnsureDirectory(o.out_dir);
@@ -374,13 +460,39 @@ int RunBench(const BenchOptions& o, IterationRunner* runner) {
     }
     done = Filter(GatherDone(o.out_dir), o.shard, o.info.iterations);
   }
-  WriteRunJson(o.out_dir, o.info, o.shard, o.jobs);
-  if (o.jobs == 1) return RunSerial(o, *runner, done, start);
-  return RunParallel(o, done, start);
+  BenchOptions opts = o;
+  const int shard_size = ShardSize(o.shard, o.info.iterations);
+  if (opts.jobs > shard_size) {
+    opts.jobs = shard_size;  // a worker per iteration at most
+  }
+  const unsigned cores = std::thread::hardware_concurrency();
+  if (cores > 0 && static_cast<unsigned>(opts.jobs) > cores) {
+    KITTWIN_LOG(kWarn, "--jobs " << opts.jobs << " is more than the " << cores
+                                 << " cores of this machine: the workers share them");
+  }
+  try {
+    WriteRunJson(o.out_dir, o.info, o.shard, opts.jobs);
+  } catch (const RuntimeFailure& e) {  // an existing --out that cannot be written is bad input
+    throw InputError("option --out: " + o.out_dir.string() + ": cannot write there (" +
+                     e.what() + ")");
+  }
+  InterruptHandler interrupt;
+  const int rc = opts.jobs == 1 ? RunSerial(opts, *runner, done, start)
+                                : RunParallel(opts, done, start);
+  return EndOfRun(opts, rc);
 }
 
-void MergeRuns(const std::vector<fs::path>& dirs, const fs::path& out) {
+int MergeRuns(const std::vector<fs::path>& dirs, const fs::path& out, const MergeOptions& mo) {
   if (dirs.empty()) throw InputError("kittwin merge: give at least one run directory");
+  std::error_code ec;
+  if (!mo.force && fs::exists(out / "run.json", ec)) {
+    // Re-merging into the same run's directory is fine; overwriting another run is not.
+    const std::string diff = ReadRunInfo(out).Difference(ReadRunInfo(dirs[0]));
+    if (!diff.empty()) {
+      throw InputError("option --out: " + out.string() + " holds a different run (" + diff +
+                       "); choose another --out, or pass --force to overwrite it");
+    }
+  }
   RunInfo info;
   RunLog all;
   for (size_t k = 0; k < dirs.size(); ++k) {
@@ -407,10 +519,20 @@ void MergeRuns(const std::vector<fs::path>& dirs, const fs::path& out) {
   WriteRunJson(out, info, Shard{}, 1);
   WriteRunLog(out / "attempts.jsonl", all);
   WriteResults(out, info, all, {-1.0, 1});
-  if (static_cast<int>(all.iterations.size()) < info.iterations) {
-    std::fprintf(stderr, "kittwin merge: %zu of %d iterations present\n", all.iterations.size(),
-                 info.iterations);
+  int broken = 0;
+  for (const auto& r : all.iterations) broken += r.broken ? 1 : 0;
+  const int present = static_cast<int>(all.iterations.size());
+  std::printf("kittwin merge: %zu directories into %s/report.md: %d of %d iterations present, "
+              "%d broken\n",
+              dirs.size(), out.c_str(), present, info.iterations, broken);
+  if (present < info.iterations && !mo.partial) {
+    std::fprintf(stderr,
+                 "kittwin merge: %d of %d iterations missing: a shard is incomplete (resume it, "
+                 "or pass --partial to accept the merge as it is)\n",
+                 info.iterations - present, info.iterations);
+    return kExitIncomplete;
   }
+  return broken > 0 ? kExitBroken : 0;
 }
 
 }  // namespace kittwin::bench

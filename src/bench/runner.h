@@ -69,15 +69,34 @@ struct BenchOptions {
   std::vector<std::string> worker_args;
 };
 
+/// Exit codes of a run besides 0 (every iteration ran), 1 (a failure, such as a worker process
+/// that died) and 2 (bad input): some iterations broke; the run was interrupted (SIGINT).
+constexpr int kExitBroken = 3;
+constexpr int kExitInterrupted = 130;
+
 /// Runs the benchmark and writes every result file into options.out_dir. With jobs > 1, spawns
-/// `jobs` worker processes into out_dir/jobs/<j> and merges them; `runner` may then be null.
-/// Throws InputError for bad options or a directory holding another run. Returns 0, or 1 when a
-/// worker process failed.
+/// min(jobs, iterations of the shard) worker processes into out_dir/jobs/<j> and merges them;
+/// `runner` may then be null. Throws InputError for bad options, a directory holding another run
+/// or an --out that cannot be written. Prints the last line (iterations run and broken) and
+/// returns 0, kExitBroken, 1 when a worker process failed, or kExitInterrupted after a Ctrl-C
+/// (the attempt in progress ends, its iteration is dropped, the complete ones stay for --resume).
 int RunBench(const BenchOptions& options, IterationRunner* runner);
 
+struct MergeOptions {
+  bool force = false;    // --force: overwrite an --out holding a different run
+  bool partial = false;  // --partial: a set of shards without every iteration is fine
+};
+
+/// Exit code of a merge whose shards lack some iterations (without --partial).
+constexpr int kExitIncomplete = 4;
+
 /// Joins run directories (shards of one run) into `out`: the same files one run would give.
-/// InputError if they are not shards of the same run or overlap inconsistently.
-void MergeRuns(const std::vector<std::filesystem::path>& dirs, const std::filesystem::path& out);
+/// InputError if they are not shards of the same run, overlap, or `out` holds a different run
+/// (unless options.force). Prints the last line and returns 0 when every iteration is present
+/// and none broke, kExitIncomplete when some are missing (unless options.partial), else
+/// kExitBroken when some broke.
+int MergeRuns(const std::vector<std::filesystem::path>& dirs, const std::filesystem::path& out,
+              const MergeOptions& options = {});
 
 /// Reads DIR/run.json; InputError if absent or malformed.
 RunInfo ReadRunInfo(const std::filesystem::path& dir);

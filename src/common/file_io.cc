@@ -1,5 +1,7 @@
 #include "common/file_io.h"
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -17,16 +19,25 @@ std::string ReadTextFile(const std::filesystem::path& path) {
 
 void WriteFileAtomic(const std::filesystem::path& path, const std::string& contents) {
   const std::filesystem::path tmp = path.string() + ".tmp";
+  // A failed write (a full disk) names the file and leaves no temporary file behind.
+  auto fail = [&](const std::string& what, int err) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    throw RuntimeFailure(path.string() + ": " + what + (err ? ": " + std::string(std::strerror(err)) : ""));
+  };
   {
+    errno = 0;
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw RuntimeFailure(tmp.string() + ": cannot open file for writing");
+    if (!out) fail("cannot open for writing", errno);
     out << contents;
     out.flush();
-    if (!out) throw RuntimeFailure(tmp.string() + ": write failed");
+    if (!out) fail("write failed", errno);
+    out.close();
+    if (out.fail()) fail("write failed", errno);
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
-  if (ec) throw RuntimeFailure(path.string() + ": cannot rename temporary file: " + ec.message());
+  if (ec) fail("cannot rename the temporary file: " + ec.message(), 0);
 }
 
 void EnsureDirectory(const std::filesystem::path& dir) {

@@ -20,6 +20,9 @@ int main(int argc, char** argv) {
   std::string out;
   m->add_option("dirs", dirs)->required();
   m->add_option("--out", out)->required();
+  bench::MergeOptions mo;
+  m->add_flag("--force", mo.force);
+  m->add_flag("--partial", mo.partial);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -29,8 +32,7 @@ int main(int argc, char** argv) {
   try {
     if (m->parsed()) {
       std::vector<std::filesystem::path> p(dirs.begin(), dirs.end());
-      bench::MergeRuns(p, out);
-      return 0;
+      return bench::MergeRuns(p, out, mo);
     }
     bench::RunInfo info;
     info.scene = cli.scene;

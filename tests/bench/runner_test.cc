@@ -3,9 +3,13 @@
 #include "bench/runner.h"
 
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
+#include <chrono>
 #include <cstdlib>
+#include <thread>
 
 #include "common/error.h"
 #include "common/file_io.h"
@@ -85,7 +89,7 @@ TEST(Runner, ABrokenIterationIsRecordedAndTheRunGoesOn) {
   const fs::path d = TempDir("broken");
   testing::SyntheticRunner runner(11);
   runner.break_at_ = 2;
-  ASSERT_EQ(RunBench(Options(d), &runner), 0);
+  ASSERT_EQ(RunBench(Options(d), &runner), kExitBroken);  // it ran, but not every iteration
   const RunLog log = ReadRunLog(d / "attempts.jsonl");
   ASSERT_EQ(log.iterations.size(), 6u);
   EXPECT_TRUE(log.iterations[2].broken);
@@ -206,6 +210,108 @@ TEST(RunnerProcesses, BadArgumentsExitTwo) {
   EXPECT_EQ(Fake("bench --out " + d.string()), 2);
   EXPECT_EQ(Fake("merge " + d.string() + "/nothing --out " + d.string()), 2);
   fs::remove_all(d);
+}
+
+// Starts the fake program with `args` (stdout to `out_file`), returns its pid.
+pid_t SpawnFake(const std::string& args, const std::string& env, const fs::path& out_file) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const std::string cmd = "exec env " + env + " " + kFake.string() + " " + args + " > " +
+                            out_file.string() + " 2>&1";
+    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  return pid;
+}
+
+// Waits until the run directory's logs hold at least `n` complete iterations.
+bool WaitForIterations(const fs::path& dir, size_t n) {
+  for (int k = 0; k < 600; ++k) {
+    RunLog log = ReadRunLog(dir / "attempts.jsonl");
+    for (int j = 0; j < 4; ++j) log.Absorb(ReadRunLog(dir / "jobs" / std::to_string(j) / "attempts.jsonl"));
+    if (log.iterations.size() >= n) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return false;
+}
+
+int ExitCode(pid_t pid) {
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+TEST(RunnerProcesses, BrokenIterationsExitThreeWithTheCount) {
+  ASSERT_TRUE(fs::exists(kFake)) << kFake;
+  const fs::path d1 = TempDir("b1"), d2 = TempDir("b2");
+  const std::string args = "bench --scene s.yaml --iterations 4 --progress quiet";
+  EXPECT_EQ(Fake(args + " --out " + d1.string(), "KITTWIN_FAKE_BREAK=1"), kExitBroken);
+  EXPECT_EQ(Fake(args + " --jobs 2 --out " + d2.string(), "KITTWIN_FAKE_BREAK=1"), kExitBroken);
+  EXPECT_EQ(Summary(d1), Summary(d2));
+  fs::remove_all(d1);
+  fs::remove_all(d2);
+}
+
+TEST(RunnerProcesses, WorkersAreCappedAtTheIterations) {
+  ASSERT_TRUE(fs::exists(kFake)) << kFake;
+  const fs::path d = TempDir("cap");
+  EXPECT_EQ(Fake("bench --scene s.yaml --iterations 1 --jobs 32 --progress quiet --out " +
+                 d.string()),
+            0);
+  EXPECT_FALSE(fs::exists(d / "jobs"));  // one iteration: no worker process at all
+  EXPECT_NE(ReadTextFile(d / "run.json").find("\"jobs\": 1"), std::string::npos);
+  fs::remove_all(d);
+}
+
+TEST(RunnerProcesses, MergeRefusesAnotherRunAndAnIncompleteSet) {
+  ASSERT_TRUE(fs::exists(kFake)) << kFake;
+  const fs::path root = TempDir("mergeout");
+  const std::string args = "bench --scene s.yaml --iterations 4 --seed 3 --progress quiet";
+  for (int k = 0; k < 2; ++k) {
+    ASSERT_EQ(Fake(args + " --shard " + std::to_string(k) + "/2 --out " +
+                   (root / ("s" + std::to_string(k))).string()),
+              0);
+  }
+  ASSERT_EQ(Fake("bench --scene s.yaml --iterations 4 --seed 9 --progress quiet --out " +
+                 (root / "other").string()),
+            0);
+  const std::string shards = (root / "s0").string() + " " + (root / "s1").string();
+  const std::string other = (root / "other").string();
+  EXPECT_EQ(Fake("merge " + shards + " --out " + other), 2);  // holds a different run
+  EXPECT_EQ(Fake("merge " + shards + " --out " + other + " --force"), 0);
+  EXPECT_EQ(Fake("merge " + shards + " --out " + other), 0);  // the same run again: fine
+  const std::string half = (root / "half").string();
+  EXPECT_EQ(Fake("merge " + (root / "s0").string() + " --out " + half), kExitIncomplete);
+  EXPECT_EQ(Fake("merge " + (root / "s0").string() + " --out " + half + " --partial"), 0);
+  fs::remove_all(root);
+}
+
+// Ctrl-C: the run stops after the attempt in progress, says how to go on, and --resume gives
+// the summary of an uninterrupted run, byte for byte; with one process and with workers.
+TEST(RunnerProcesses, InterruptedRunResumesToTheSameSummary) {
+  ASSERT_TRUE(fs::exists(kFake)) << kFake;
+  const fs::path clean = TempDir("iclean");
+  const std::string args = "bench --scene s.yaml --iterations 6 --seed 5 --progress quiet";
+  ASSERT_EQ(Fake(args + " --out " + clean.string()), 0);
+  for (const std::string jobs : {"1", "2"}) {
+    SCOPED_TRACE("--jobs " + jobs);
+    const fs::path cut = TempDir("icut" + jobs);
+    const fs::path said = TempDir("isaid" + jobs);
+    const std::string run = args + " --jobs " + jobs + " --out " + cut.string();
+    const pid_t pid = SpawnFake(run, "KITTWIN_FAKE_ATTEMPT_MS=40", said);
+    ASSERT_TRUE(WaitForIterations(cut, 1));
+    ::kill(pid, SIGINT);
+    EXPECT_EQ(ExitCode(pid), kExitInterrupted);
+    const std::string text = ReadTextFile(said);
+    EXPECT_NE(text.find("interrupted"), std::string::npos) << text;
+    EXPECT_NE(text.find("--resume"), std::string::npos) << text;
+    EXPECT_FALSE(fs::exists(cut / "summary.json"));
+    ASSERT_EQ(Fake(run + " --resume"), 0);
+    EXPECT_EQ(Summary(clean), Summary(cut));
+    fs::remove_all(cut);
+    fs::remove(said);
+  }
+  fs::remove_all(clean);
 }
 
 }  // namespace

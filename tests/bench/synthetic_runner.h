@@ -1,7 +1,8 @@
 // TEST ONLY: an IterationRunner that makes deterministic synthetic attempts from (seed, iteration)
 // to exercise the benchmark machinery (logs, resume, shards, merge, workers). Its numbers are not
 // results of anything. Environment knobs for the worker program: KITTWIN_FAKE_BREAK=i (iteration i
-// throws after two attempts), KITTWIN_FAKE_DIE=i (the process _exits after iteration i's 3rd attempt).
+// throws after two attempts), KITTWIN_FAKE_DIE=i (the process _exits after iteration i's 3rd attempt),
+// KITTWIN_FAKE_ATTEMPT_MS=t (each attempt takes t ms of wall time, for the Ctrl-C tests).
 #pragma once
 
 #include <unistd.h>
@@ -26,7 +27,9 @@ class SyntheticRunner : public IterationRunner {
   explicit SyntheticRunner(uint64_t seed) : seed_(seed) {
     if (const char* b = std::getenv("KITTWIN_FAKE_BREAK")) break_at_ = std::atoi(b);
     if (const char* d = std::getenv("KITTWIN_FAKE_DIE")) die_at_ = std::atoi(d);
+    if (const char* t = std::getenv("KITTWIN_FAKE_ATTEMPT_MS")) attempt_ms_ = std::atoi(t);
   }
+  int attempt_ms_ = 0;
   int break_at_ = -1;
   int die_at_ = -1;
 
@@ -63,6 +66,7 @@ class SyntheticRunner : public IterationRunner {
       a.sim_s = 20.0 + rng.Uniform(0, 5);
       a.wall_s = 0.001;  // a wall time that differs from run to run would be fine too
       out.sim_s += a.sim_s;
+      if (attempt_ms_ > 0) ::usleep(static_cast<useconds_t>(attempt_ms_) * 1000);
       sink.Record(a);
       if (iteration == die_at_ && k == 2) ::_exit(9);  // as a kill would: no clean-up at all
     }
