@@ -1,5 +1,5 @@
 foreach(d common geometry scene robot physics render vision planning hw sim real replay task bench app
-    regression)
+    tools regression)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${d}/CMakeLists.txt)
     add_subdirectory(${d})
   endif()

@@ -56,10 +56,11 @@ int RunVision(const VisionOptions& o) {
   if (o.debug) sink = std::make_unique<vision::DebugSink>(o.out);
   const vision::Pipeline pipe(params);
   vision::DetectionResult found;
+  PosedFrame holes_frame = objects_frame;
   if (o.holes.empty()) {
     found = pipe.DetectBoth(objects_frame, sink.get());
   } else {
-    const PosedFrame holes_frame = vision::ReadPosedFrame(o.holes, o.holes_camera);
+    holes_frame = vision::ReadPosedFrame(o.holes, o.holes_camera);
     found = pipe.Detect(objects_frame, vision::ViewKind::kObjects, sink.get());
     auto h = pipe.Detect(holes_frame, vision::ViewKind::kHoles, sink.get(),
                          static_cast<int>(found.detections.size()));
@@ -118,6 +119,14 @@ int RunVision(const VisionOptions& o) {
   j["match_mode"] = vision::ToString(params.match_mode);
   j["icp_mode"] = vision::ToString(params.icp_mode);
   WriteFileAtomic(std::filesystem::path(o.out) / "detections.json", j.dump(2) + "\n");
+  // Say why a view found nothing, when the frame itself explains it.
+  const std::string why_objects =
+      objects.empty() ? vision::WhyFrameShowsNothing(objects_frame) : "";
+  const std::string why_holes = holes.empty() ? vision::WhyFrameShowsNothing(holes_frame) : "";
+  if (!why_objects.empty())
+    std::fprintf(stderr, "kittwin vision: no objects: %s\n", why_objects.c_str());
+  if (!why_holes.empty() && (why_holes != why_objects || !o.holes.empty()))
+    std::fprintf(stderr, "kittwin vision: no holes: %s\n", why_holes.c_str());
   std::printf("vision: %zu objects, %zu holes, %zu matches (%s), %zu rejected -> %s\n",
               objects.size(), holes.size(), m.matches.size(), vision::ToString(params.match_mode),
               found.rejected.size(), (std::filesystem::path(o.out) / "detections.json").c_str());

@@ -106,9 +106,9 @@ void CheckReach(const scene::Scene& s, const task::CellDescription& cell,
     const Pose X_WC = OverviewCamera(cell, p, views[a], *areas[a].second);
     CheckViewSeesArea(s, X_WC, views[a], *areas[a].second, areas[a].first);
     if (!motion.IsFree(X_WC * cell.X_FC.inverse())) {
-      throw InputError(Where(s, "views") + ": view '" + views[a] +
-                       "' (camera at " + Num(X_WC.translation().x()) + ", " +
-                       Num(X_WC.translation().y()) + ", " + Num(X_WC.translation().z()) +
+      throw InputError(Where(s, "views") + ": view '" + views[a] + "' (camera at " +
+                       Num(X_WC.translation().x()) + ", " + Num(X_WC.translation().y()) + ", " +
+                       Num(X_WC.translation().z()) +
                        " m): the arm cannot reach it without a collision");
     }
     const task::AreaXY& r = *areas[a].second;
@@ -157,8 +157,8 @@ void CheckOverridesAreRead(const scene::Scene& s, const std::string& strategy,
                        " only, and this run is --strategy " + strategy);
     }
     if (key.find('.') == std::string::npos && s.strategy.Has(strategy + "." + key)) {
-      throw InputError("option --set: '" + set + "' is not read: the scene's strategy." +
-                       strategy + "." + key + " (" + s.strategy.values().at(strategy + "." + key) +
+      throw InputError("option --set: '" + set + "' is not read: the scene's strategy." + strategy +
+                       "." + key + " (" + s.strategy.values().at(strategy + "." + key) +
                        ") overrides it under --strategy " + strategy + "; give --set strategy." +
                        strategy + "." + key + "=" + set.substr(eq + 1) + " instead");
     }

@@ -23,7 +23,8 @@ void WriteFileAtomic(const std::filesystem::path& path, const std::string& conte
   auto fail = [&](const std::string& what, int err) {
     std::error_code ignored;
     std::filesystem::remove(tmp, ignored);
-    throw RuntimeFailure(path.string() + ": " + what + (err ? ": " + std::string(std::strerror(err)) : ""));
+    throw RuntimeFailure(path.string() + ": " + what +
+                         (err ? ": " + std::string(std::strerror(err)) : ""));
   };
   {
     errno = 0;

@@ -13,6 +13,27 @@
 
 namespace kittwin::vision {
 
+std::string WhyFrameShowsNothing(const PosedFrame& f) {
+  size_t empty = 0, beyond = 0;
+  for (const uint16_t d : f.frame.depth_mm) {
+    empty += d == 0 ? 1 : 0;
+    beyond += d == 0xFFFF ? 1 : 0;
+  }
+  const size_t n = f.frame.depth_mm.size();
+  if (n > 0 && empty + beyond == n) {
+    return "every pixel of the frame is " +
+           std::string(beyond == n  ? "at 65535 mm (beyond the sensor's range)"
+                       : empty == n ? "0 (no data)"
+                                    : "0 (no data) or at 65535 mm (beyond range)");
+  }
+  const double down = -f.X_WC.linear().col(2).z();  // the camera axis' downward component
+  if (down < 0.1) {
+    return "the camera does not look down at the table plane (its axis points " +
+           std::string(down <= 0 ? "up or level" : "nearly level") + ")";
+  }
+  return "";
+}
+
 VisionParams VisionParams::FromParamSet(const ParamSet& s) {
   VisionParams p;
   p.range = RangeFilter::Params::Read(s);

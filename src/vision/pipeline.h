@@ -49,6 +49,11 @@ struct DetectionResult {
   std::vector<Detection> Of(ViewKind view) const;
 };
 
+/// Why a frame can show nothing, or "" when it might: every pixel without data (0) or at the
+/// sensor's maximum (65535, beyond range), or a camera whose axis does not point down at the
+/// table plane (z up in W). For messages when a view found no objects or holes.
+std::string WhyFrameShowsNothing(const PosedFrame& frame);
+
 class Pipeline {
  public:
   Pipeline() = default;

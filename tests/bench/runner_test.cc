@@ -228,7 +228,8 @@ pid_t SpawnFake(const std::string& args, const std::string& env, const fs::path&
 bool WaitForIterations(const fs::path& dir, size_t n) {
   for (int k = 0; k < 600; ++k) {
     RunLog log = ReadRunLog(dir / "attempts.jsonl");
-    for (int j = 0; j < 4; ++j) log.Absorb(ReadRunLog(dir / "jobs" / std::to_string(j) / "attempts.jsonl"));
+    for (int j = 0; j < 4; ++j)
+      log.Absorb(ReadRunLog(dir / "jobs" / std::to_string(j) / "attempts.jsonl"));
     if (log.iterations.size() >= n) return true;
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }

@@ -1,0 +1,9 @@
+# The kittwin program's answers to bad input, as a user meets them: tables of broken scenes and
+# command lines, each with its exit code and a fragment of its message (they run the program).
+if(TARGET kittwin)
+  kittwin_add_test(cmd_validate_test SOURCES cmd_validate_test.cc cli_case.cc DEPS kittwin_common)
+  add_dependencies(cmd_validate_test kittwin)
+  kittwin_add_test(cmd_bench_test SOURCES cmd_bench_test.cc cli_case.cc
+                   DEPS kittwin_common kittwin_vision LABELS integration)
+  add_dependencies(cmd_bench_test kittwin)
+endif()
