@@ -19,10 +19,11 @@ case "$shards" in '' | *[!0-9]* | 0) echo "bench-parallel: SHARDS must be a posi
 kittwin=${KITTWIN:-$(dirname "$0")/../build/kittwin}
 jobs=${PARALLEL_JOBS:-$(nproc)}
 mkdir -p "$out"
-# --halt now,fail=1: stop at the first failing shard; its exit code is ours.
+# --halt now,fail=1: stop at the first failing shard; its exit code is ours. A shard whose
+# iterations broke (exit code 3) ran: the merge counts them and exits 3.
 parallel --will-cite --halt now,fail=1 -j "$jobs" \
   "$kittwin" bench "$@" --progress lines --shard '{}/'"$shards" --out "$out/shard-{}" \
-  ::: $(seq 0 $((shards - 1)))
+  '|| [ $? -eq 3 ]' ::: $(seq 0 $((shards - 1)))
 shard_dirs=()
 for k in $(seq 0 $((shards - 1))); do shard_dirs+=("$out/shard-$k"); done
 "$kittwin" merge "${shard_dirs[@]}" --out "$out"

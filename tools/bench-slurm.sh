@@ -44,8 +44,13 @@ case "$mode" in
     echo "bench-slurm: submitted array $array ($shards shards) and its merge $merge into $out" ;;
   task)
     k=${SLURM_ARRAY_TASK_ID:?task mode runs inside a Slurm array job}
-    # --resume: a requeued task continues where it was cut.
-    exec "$kittwin" bench "$@" --progress lines --resume --shard "$k/$shards" --out "$out/shard-$k" ;;
+    # --resume: a requeued task continues where it was cut. Broken iterations (exit code 3) are
+    # a result, not a failed task: the merge counts them and exits 3.
+    rc=0
+    "$kittwin" bench "$@" --progress lines --resume --shard "$k/$shards" --out "$out/shard-$k" ||
+      rc=$?
+    [ "$rc" -eq 3 ] && rc=0
+    exit "$rc" ;;
   merge)
     dirs=()
     for k in $(seq 0 $((shards - 1))); do dirs+=("$out/shard-$k"); done

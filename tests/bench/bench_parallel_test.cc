@@ -32,6 +32,12 @@ TEST(BenchParallel, ThreeShardsUnderGnuParallelEqualOneRun) {
             kittwin::ReadTextFile(root / "par" / "summary.json"));
   EXPECT_EQ(kittwin::ReadTextFile(root / "one" / "report.md"),
             kittwin::ReadTextFile(root / "par" / "report.md"));
+  // A shard with a broken iteration ran: every shard is merged and the script exits 3.
+  ASSERT_EQ(Shell("KITTWIN_FAKE_BREAK=4 KITTWIN=" + fake.string() + " PARALLEL_JOBS=3 " +
+                  KITTWIN_SOURCE_DIR + "/tools/bench-parallel.sh 3 " + (root / "broken").string() +
+                  " " + args),
+            3);
+  EXPECT_TRUE(fs::exists(root / "broken" / "summary.json"));
   // Bad use of the script: exit 2.
   EXPECT_EQ(Shell(std::string(KITTWIN_SOURCE_DIR) + "/tools/bench-parallel.sh x " + (root / "bad").string()), 2);
   fs::remove_all(root);

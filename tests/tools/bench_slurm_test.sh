@@ -77,6 +77,8 @@ for _ in $(seq 300); do
   sleep 0.1
 done
 scontrol requeue "${array}_0"
+# Slurm delays a requeued job's start (BeginTime): let it start now.
+scontrol update jobid="${array}_0" StartTime=now || true
 echo "bench_slurm_test: requeued ${array}_0"
 for _ in $(seq 900); do
   [ -z "$(squeue -h -o %i)" ] && break
