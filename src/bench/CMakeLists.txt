@@ -3,9 +3,13 @@
 set(KITTWIN_BENCH_SOURCES attempt_record.cc results_log.cc summary.cc svg_plot.cc
     results_files.cc progress.cc runner.cc bench_cli.cc)
 set(KITTWIN_BENCH_DEPS kittwin_common nlohmann_json::nlohmann_json CLI11::CLI11)
+if(TARGET kittwin_scene)  # the scoring rules need the scene's parts and pockets only
+  list(APPEND KITTWIN_BENCH_SOURCES scoring.cc)
+  list(APPEND KITTWIN_BENCH_DEPS kittwin_scene kittwin_geometry)
+endif()
 if(TARGET kittwin_sim AND TARGET kittwin_task AND TARGET kittwin_scene
    AND EXISTS ${PROJECT_SOURCE_DIR}/src/sim/sim_camera.cc)
-  list(APPEND KITTWIN_BENCH_SOURCES cell_from_scene.cc scoring.cc timed_ports.cc
+  list(APPEND KITTWIN_BENCH_SOURCES cell_from_scene.cc timed_ports.cc
        iteration_pictures.cc iteration_scorer.cc outside_video.cc sim_runner.cc)
   list(APPEND KITTWIN_BENCH_DEPS kittwin_sim kittwin_task kittwin_scene kittwin_vision
        kittwin_render kittwin_geometry)

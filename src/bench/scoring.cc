@@ -10,10 +10,9 @@ namespace {
 double Yaw(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
 }  // namespace
 
-PocketScore ScoreInPocket(const scene::PartSpec& part, const Pose& X_WP,
-                          const scene::Pocket& pocket, const Pose& X_WH, double tolerance_m) {
-  PocketScore s;
-  const Pose X_HP = X_WH.inverse() * X_WP;  // actual
+bool FullyInPocket(const scene::PartSpec& part, const Pose& X_WP, const scene::Pocket& pocket,
+                   const Pose& X_WH, double tolerance_m) {
+  const Pose X_HP = X_WH.inverse() * X_WP;
   bool inside = true;
   for (const Eigen::Vector2d& c : part.footprint.outer) {
     const Eigen::Vector3d p_H = X_HP * Eigen::Vector3d(c.x(), c.y(), 0.0);
@@ -21,7 +20,14 @@ PocketScore ScoreInPocket(const scene::PartSpec& part, const Pose& X_WP,
                             geometry::DistanceToBoundary(pocket.outline, p_H.head<2>()) <= tolerance_m;
     if (!in_outline || p_H.z() > 0.0) inside = false;
   }
-  s.fully_inside = inside;
+  return inside;
+}
+
+PocketScore ScoreInPocket(const scene::PartSpec& part, const Pose& X_WP,
+                          const scene::Pocket& pocket, const Pose& X_WH, double tolerance_m) {
+  PocketScore s;
+  const Pose X_HP = X_WH.inverse() * X_WP;  // actual
+  s.fully_inside = FullyInPocket(part, X_WP, pocket, X_WH, tolerance_m);
   s.height_in_pocket_m = X_HP.translation().z();
   const Pose ideal = pocket.X_HP;
   s.position_error_m = (X_HP.translation().head<2>() - ideal.translation().head<2>()).norm();

@@ -25,6 +25,11 @@ struct PocketScore {
 PocketScore ScoreInPocket(const scene::PartSpec& part, const Pose& X_WP,
                           const scene::Pocket& pocket, const Pose& X_WH, double tolerance_m = 0.0);
 
+/// The placed rule alone (ScoreInPocket(...).fully_inside): every footprint corner inside the
+/// pocket outline, within `tolerance_m`, and not above the box top (z in H <= 0).
+bool FullyInPocket(const scene::PartSpec& part, const Pose& X_WP, const scene::Pocket& pocket,
+                   const Pose& X_WH, double tolerance_m = 0.0);
+
 /// What the task said (its AttemptStatus name: placed, no_hole, not_seen, planner, grasp_lost,
 /// arm_stopped) + whether the hole was the right one + truth -> cause. A part that ends fully in
 /// its own pocket is a success whatever the task reported.

@@ -1,8 +1,9 @@
 // The Bullet world of the cell (double precision): table, kitting box (static compound of convex
 // prisms), parts (dynamic compounds of their convex prisms) and the UR10 + 3-finger gripper as one
 // btMultiBody, built from a scene + layout (+ robot models). Metres, seconds, frame W (z up).
-// Truth queries are for the simulator and the benchmark's scoring only. Throws InputError on bad
-// physics parameters or part indices; deterministic: same inputs, same trajectory bit for bit.
+// Truth queries are for the simulator and the benchmark's scoring (bench/scoring.h) only. Throws
+// InputError on bad physics parameters or part indices; same inputs, same trajectory bit for bit.
+// Built in world_build.cc and robot_build.cc, stepped and queried in world.cc, world_contacts.cc.
 #pragma once
 
 #include <Eigen/Core>
@@ -95,12 +96,6 @@ class World {
   void LockPartRotation(int part);
   Pose TrueBoxPose() const;               // X_WB
   Pose TruePocketPose(int pocket) const;  // X_WH
-  /// The paper's criterion: every corner of the part's footprint lies inside the pocket's
-  /// outline (xy in H; outside by at most margin_m counts as inside: the collision edges are
-  /// rounded by the margin) and below the box's top face (z in H < 0).
-  bool PartFullyInPocket(int part, int pocket) const;
-  /// The pocket that `part` sits fully inside, or -1.
-  int PocketOfPart(int part) const;
   /// Deepest penetration (m, >= 0) over current contacts that involve `part` (-1: any contact).
   double MaxPenetration(int part = -1) const;
 

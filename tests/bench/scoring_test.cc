@@ -57,6 +57,25 @@ TEST(ScoringTest, APartOnThePlateIsNotInside) {
   EXPECT_FALSE(ScoreInPocket(f.part, on_top, f.pocket, Pose::Identity(), 0.0005).fully_inside);
 }
 
+// The one placed rule: FullyInPocket is ScoreInPocket's fully_inside, in a box moved and turned
+// in W, and a part whose bottom is level with the box top still counts as in.
+TEST(ScoringTest, FullyInPocketIsTheScoresRuleInAnyBoxPose) {
+  Fixture f;
+  const Pose X_WH = PoseFromXyzRpy(0.4, -0.2, 0.75, 0.0, 0.0, 1.1);
+  for (const double dx : {0.0, 0.002, 0.0026, 0.0035}) {
+    const Pose X_WP = X_WH * f.Seated(dx);
+    for (const double tol : {0.0, 0.0005})
+      EXPECT_EQ(FullyInPocket(f.part, X_WP, f.pocket, X_WH, tol),
+                ScoreInPocket(f.part, X_WP, f.pocket, X_WH, tol).fully_inside)
+          << dx << " " << tol;
+  }
+  EXPECT_TRUE(FullyInPocket(f.part, X_WH * f.Seated(0.002), f.pocket, X_WH));
+  EXPECT_FALSE(FullyInPocket(f.part, X_WH * f.Seated(0.0035), f.pocket, X_WH, 0.0005));
+  // The bottom level with the top face (z = 0 in H) is in.
+  EXPECT_TRUE(FullyInPocket(f.part, Pose::Identity(), f.pocket, Pose::Identity()));
+  EXPECT_FALSE(FullyInPocket(f.part, X_WH * PoseFromXyzRpy(0, 0, 1e-4, 0, 0, 0), f.pocket, X_WH));
+}
+
 TEST(ScoringTest, TheAngleDecidesWhetherItCouldFitAtAll) {
   Fixture f;
   const PocketScore turned = ScoreInPocket(f.part, f.Seated(0.0, 0.3), f.pocket, Pose::Identity());

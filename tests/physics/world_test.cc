@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "bench/scoring.h"
 #include "common/rng.h"
 #include "geometry/polygon_ops.h"
 #include "physics_test_util.h"
@@ -102,7 +103,8 @@ Drop DropInPocket(const scene::Scene& s, int i, int k, double dx, double dy, dou
     const double up = std::clamp(w.TruePartPose(i).linear()(2, 2), -1.0, 1.0);
     d.max_tilt_rad = std::max(d.max_tilt_rad, std::acos(up));
   }
-  d.inside = w.PartFullyInPocket(i, k);
+  d.inside = bench::FullyInPocket(s.parts[i], w.TruePartPose(i), s.box.pockets[k],
+                                  w.TruePocketPose(k), w.options().margin_m);
   d.rest_pen = w.MaxPenetration(i);
   const Pose X_HP = w.TruePocketPose(k).inverse() * w.TruePartPose(i);
   d.bottom_z_H = 1e9;
