@@ -4,12 +4,15 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <map>
+#include <memory>
 
 #include "app/command.h"
 #include "common/error.h"
 #include "common/log.h"
+#include "vision/pipeline.h"
 
 namespace kittwin::app {
 std::vector<CommandEntry>& CommandRegistry() {
@@ -50,6 +53,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (verbose > 0) SetLogLevel(verbose > 1 ? LogLevel::kDebug : LogLevel::kInfo);
+  // KITTWIN_VISION_DUMP_DIR=DIR: every frame the vision sees and every ICP it draws go to DIR.
+  if (const char* dir = std::getenv("KITTWIN_VISION_DUMP_DIR"); dir && *dir)
+    vision::Pipeline::SetFrameDump(std::make_shared<vision::FrameDump>(dir));
   try {
     for (auto& [sub, run] : runs) {
       if (sub->parsed()) return run();

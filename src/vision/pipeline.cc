@@ -1,8 +1,6 @@
 #include "vision/pipeline.h"
 
-#include <atomic>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
@@ -46,24 +44,21 @@ Pipeline::Pipeline(VisionParams p) : p_(std::move(p)) {}
 
 namespace {
 
-// KITTWIN_VISION_DUMP_DIR, or null when unset or empty.
-const char* DumpDir() {
-  static const char* dir = std::getenv("KITTWIN_VISION_DUMP_DIR");
-  return dir && *dir ? dir : nullptr;
+std::shared_ptr<FrameDump>& Dump() {
+  static std::shared_ptr<FrameDump> dump;
+  return dump;
 }
 
-// KITTWIN_VISION_DUMP_DIR=DIR: every frame Detect sees is written to DIR/NNNN_<view>/
-// (depth.png, camera.json, detections.txt), so a frame seen inside the task can be replayed
-// with `kittwin vision`.
-void DumpFrame(const PosedFrame& frame, const std::vector<ViewKind>& views,
-               const DetectionResult& r) {
-  const char* dir = DumpDir();
-  if (!dir) return;
-  static std::atomic<int> counter{0};
+}  // namespace
+
+void Pipeline::SetFrameDump(std::shared_ptr<FrameDump> dump) { Dump() = std::move(dump); }
+
+void FrameDump::Frame(const PosedFrame& frame, const std::vector<ViewKind>& views,
+                      const DetectionResult& r) {
   char name[64];
-  std::snprintf(name, sizeof(name), "%04d_%s", counter++,
+  std::snprintf(name, sizeof(name), "%04d_%s", frames_++,
                 views.size() == 1 ? ToString(views[0]) : "both");
-  const std::filesystem::path sub = std::filesystem::path(dir) / name;
+  const std::filesystem::path sub = dir_ / name;
   std::filesystem::create_directories(sub);
   WritePosedFrame(frame, sub);
   std::ofstream txt(sub / "detections.txt");
@@ -74,7 +69,11 @@ void DumpFrame(const PosedFrame& frame, const std::vector<ViewKind>& views,
   for (const auto& j : r.rejected) txt << "rejected " << j.rule << " " << j.detail << "\n";
 }
 
-}  // namespace
+void FrameDump::Icp(const Detection& object, const Detection& hole, const IcpResult& r) {
+  char name[64];
+  std::snprintf(name, sizeof(name), "icp_%04d_%d_%d", icps_++, object.id, hole.id);
+  DebugSink(dir_).Save(name, DrawIcp(r));
+}
 
 DetectionResult Pipeline::Detect(const PosedFrame& frame, ViewKind view, DebugSink* debug,
                                  int first_id) const {
@@ -148,7 +147,7 @@ DetectionResult Pipeline::DetectViews(const PosedFrame& frame, const std::vector
     for (auto& d : res.detections) out.detections.push_back(std::move(d));
     for (auto& r : res.rejected) out.rejected.push_back(std::move(r));
   }
-  DumpFrame(frame, views, out);
+  if (const auto& dump = Dump()) dump->Frame(frame, views, out);
   return out;
 }
 
@@ -199,13 +198,8 @@ void Pipeline::DrawHoleRotation(const Detection& object, const Detection& hole,
   if (debug) {
     debug->Save("icp_" + std::to_string(object.id) + "_" + std::to_string(hole.id), DrawIcp(r));
   }
-  // KITTWIN_VISION_DUMP_DIR: every ICP the caller asks for is drawn there too.
-  if (const char* dir = DumpDir()) {
-    static std::atomic<int> counter{0};
-    char name[64];
-    std::snprintf(name, sizeof(name), "icp_%04d_%d_%d", counter++, object.id, hole.id);
-    DebugSink(dir).Save(name, DrawIcp(r));
-  }
+  // With a frame dump every ICP the caller asks for is drawn there too.
+  if (const auto& dump = Dump()) dump->Icp(object, hole, r);
 }
 
 }  // namespace kittwin::vision

@@ -4,10 +4,13 @@
 // simulator: input is a PosedFrame (uint16 mm depth, intrinsics, X_WC); outputs are in W (m).
 // VisionParams::FromParamSet reads the scene's whole vision: section and throws InputError on
 // an unknown key or a bad value. Expected outcomes (nothing found) are empty results.
-// KITTWIN_VISION_DUMP_DIR=DIR makes Detect write every frame it sees (with its detections) to
-// DIR/NNNN_<view>/, to replay a frame seen inside the task with `kittwin vision`.
+// With a FrameDump set (the app sets one for KITTWIN_VISION_DUMP_DIR), Detect also writes every
+// frame it sees to the dump's folder, to replay a frame seen inside the task with `kittwin vision`.
 #pragma once
 
+#include <atomic>
+#include <filesystem>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -49,8 +52,29 @@ struct DetectionResult {
   std::vector<Detection> Of(ViewKind view) const;
 };
 
+/// A folder that keeps every frame Detect sees, DIR/NNNN_<view>/ (depth.png, camera.json,
+/// detections.txt), and every ICP drawn, DIR/icp_NNNN_<object>_<hole>.png, numbered in the
+/// order they come (from any thread). Throws, as DebugSink and WritePosedFrame do, when a file
+/// cannot be written.
+class FrameDump {
+ public:
+  explicit FrameDump(std::filesystem::path dir) : dir_(std::move(dir)) {}
+  void Frame(const PosedFrame& frame, const std::vector<ViewKind>& views,
+             const DetectionResult& r);
+  void Icp(const Detection& object, const Detection& hole, const IcpResult& r);
+  const std::filesystem::path& dir() const { return dir_; }
+
+ private:
+  std::filesystem::path dir_;
+  std::atomic<int> frames_{0}, icps_{0};
+};
+
 class Pipeline {
  public:
+  /// Where every pipeline of this program leaves its frames and ICPs from now on (null: nowhere).
+  /// Set it before any pipeline runs; vision itself reads no environment.
+  static void SetFrameDump(std::shared_ptr<FrameDump> dump);
+
   Pipeline() = default;
   explicit Pipeline(VisionParams p);
 
@@ -82,7 +106,7 @@ class Pipeline {
   const VisionParams& params() const { return p_; }
 
  private:
-  // The pictures of one ICP (the debug sink's and KITTWIN_VISION_DUMP_DIR's).
+  // The pictures of one ICP (the debug sink's and the frame dump's).
   void DrawHoleRotation(const Detection& object, const Detection& hole, const IcpResult& r,
                         DebugSink* debug) const;
   DetectionResult DetectViews(const PosedFrame& frame, const std::vector<ViewKind>& views,

@@ -8,7 +8,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <unistd.h>
+
 #include <cstdlib>
+#include <filesystem>
 #include <memory>
 
 #include "common/error.h"
@@ -163,6 +166,35 @@ TEST(PipelineTest, HoleRotationsOfAllMatchesEqualEachAlone) {
     }
   }
   EXPECT_TRUE(pipe.HoleRotations({}, IcpMode::kRobust).empty());
+}
+
+// The frame dump the program hands in keeps every frame Detect sees (numbered, with its view and
+// detections) and every ICP asked for; without one nothing is written.
+TEST(PipelineTest, AFrameDumpKeepsEveryFrameAndIcp) {
+  const auto parts = PaperLikeParts();
+  const Pipeline pipe;
+  const Frames f = MakeFrames(parts, 0);
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("kittwin_dump_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  pipe.Detect(f.objects, ViewKind::kObjects);
+  EXPECT_FALSE(std::filesystem::exists(dir));
+  Pipeline::SetFrameDump(std::make_shared<FrameDump>(dir));
+  const auto objects = pipe.Detect(f.objects, ViewKind::kObjects).detections;
+  const auto holes = pipe.Detect(f.holes, ViewKind::kHoles, nullptr, 100).detections;
+  ASSERT_FALSE(objects.empty());
+  ASSERT_FALSE(holes.empty());
+  pipe.HoleRotation(objects[0], holes[0], IcpMode::kRobust);
+  Pipeline::SetFrameDump(nullptr);
+  pipe.Detect(f.holes, ViewKind::kHoles);
+  EXPECT_TRUE(std::filesystem::exists(dir / "0000_objects" / "depth.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "0000_objects" / "camera.json"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "0001_holes" / "detections.txt"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "0002_holes"));
+  EXPECT_TRUE(std::filesystem::exists(
+      dir / ("icp_0000_" + std::to_string(objects[0].id) + "_" + std::to_string(holes[0].id) +
+             ".png")));
+  std::filesystem::remove_all(dir);
 }
 
 TEST(PipelineTest, CloseTopViewCentroidAxisAndRotation) {
