@@ -55,7 +55,7 @@ Pose OverviewCamera(const task::CellDescription& cell, const task::StrategyParam
                     const std::string& view, const task::AreaXY& area) {
   if (auto it = cell.views.find(view); it != cell.views.end()) return it->second;
   const Pose X_WF = task::FlangeForCamera(
-      {area.center().x(), area.center().y(), cell.table_top_z() + p.overview_height_m}, 0.0,
+      {area.center().x(), area.center().y(), cell.table_top_z() + p.look.overview_height_m}, 0.0,
       cell.X_FC);
   return X_WF * cell.X_FC;
 }
@@ -101,7 +101,7 @@ void CheckReach(const scene::Scene& s, const task::CellDescription& cell,
                 const task::StrategyParams& p, task::PlanningMotion& motion) {
   const std::pair<const char*, const task::AreaXY*> areas[] = {{"parts_area", &cell.parts_area},
                                                                {"box_area", &cell.box_area}};
-  const std::string views[] = {p.parts_view, p.box_view};
+  const std::string views[] = {p.look.parts_view, p.look.box_view};
   for (int a = 0; a < 2; ++a) {
     const Pose X_WC = OverviewCamera(cell, p, views[a], *areas[a].second);
     CheckViewSeesArea(s, X_WC, views[a], *areas[a].second, areas[a].first);
@@ -115,11 +115,11 @@ void CheckReach(const scene::Scene& s, const task::CellDescription& cell,
     for (int c = 0; c < 4; ++c) {
       const Eigen::Vector3d p_WT((c & 1) ? r.max_xy.x() : r.min_xy.x(),
                                  (c & 2) ? r.max_xy.y() : r.min_xy.y(),
-                                 cell.table_top_z() + p.transit_height_m);
+                                 cell.table_top_z() + p.moves.transit_height_m);
       if (!ReachableAtSomeYaw(motion, p_WT, cell.X_FT)) {
         throw InputError(Where(s, areas[a].first) + ": corner (" + Num(p_WT.x()) + ", " +
                          Num(p_WT.y()) + ") m is beyond the arm's reach (tool point " +
-                         Num(p.transit_height_m) + " m over the table, pointing down)");
+                         Num(p.moves.transit_height_m) + " m over the table, pointing down)");
       }
     }
   }
