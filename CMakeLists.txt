@@ -62,6 +62,7 @@ function(kittwin_add_library name)
 endfunction()
 
 add_subdirectory(src/common)
+add_subdirectory(src/frame_format)
 add_subdirectory(src/geometry)
 add_subdirectory(src/scene)
 add_subdirectory(src/robot)

@@ -6,7 +6,7 @@
 #include <string_view>
 
 #include "common/error.h"
-#include "vision/frame_io.h"
+#include "frame_format/frame_folder.h"
 #include "vision/pipeline.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -16,16 +16,17 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   // The first byte splits the input: camera.json text, then the PNG.
   const size_t split = size ? std::min<size_t>(size, data[0]) : 0;
   try {
-    (void)ParseCameraJson(bytes.substr(split > 0 ? 1 : 0, split > 0 ? split - 1 : 0), "fuzz.json");
+    (void)frame_format::ParseCameraJson(bytes.substr(split > 0 ? 1 : 0, split > 0 ? split - 1 : 0), "fuzz.json");
   } catch (const InputError&) {
   }
-  CameraInfo cam;
+  frame_format::CameraInfo cam;
   cam.K = {64, 48, 58.0, 58.0, 31.5, 23.5};
-  cam.X_WC.linear() << 1, 0, 0, 0, -1, 0, 0, 0, -1;
-  cam.X_WC.translation() << 0, 0, 0.9;
+  Pose X_WC = Pose::Identity();
+  X_WC.linear() << 1, 0, 0, 0, -1, 0, 0, 0, -1;
+  X_WC.translation() << 0, 0, 0.9;
   for (std::string_view png : {bytes, bytes.substr(split)}) {
     try {
-      const PosedFrame f = DecodeDepthPng(png, cam, "fuzz.png");
+      const PosedFrame f{frame_format::DecodeDepthPng(png, cam, "fuzz.png"), X_WC};
       VisionParams p;
       p.range.near_cut_m = 0.0;
       const Pipeline pipe(p);

@@ -7,7 +7,7 @@
 #include "app/command.h"
 #include "common/error.h"
 #include "common/file_io.h"
-#include "vision/frame_io.h"
+#include "frame_format/frame_folder.h"
 #include "vision/pipeline.h"
 #if __has_include("scene/scene.h")
 #include "scene/scene.h"
@@ -50,7 +50,7 @@ int RunVision(const VisionOptions& o) {
   if (o.holes.empty() != o.holes_camera.empty()) {
     throw InputError("--holes and --holes-camera must be given together");
   }
-  const PosedFrame objects_frame = vision::ReadPosedFrame(o.depth, o.camera);
+  const PosedFrame objects_frame = frame_format::ReadPosedFrame(o.depth, o.camera);
   EnsureDirectory(o.out);
   std::unique_ptr<vision::DebugSink> sink;
   if (o.debug) sink = std::make_unique<vision::DebugSink>(o.out);
@@ -59,7 +59,7 @@ int RunVision(const VisionOptions& o) {
   if (o.holes.empty()) {
     found = pipe.DetectBoth(objects_frame, sink.get());
   } else {
-    const PosedFrame holes_frame = vision::ReadPosedFrame(o.holes, o.holes_camera);
+    const PosedFrame holes_frame = frame_format::ReadPosedFrame(o.holes, o.holes_camera);
     found = pipe.Detect(objects_frame, vision::ViewKind::kObjects, sink.get());
     auto h = pipe.Detect(holes_frame, vision::ViewKind::kHoles, sink.get(),
                          static_cast<int>(found.detections.size()));

@@ -7,5 +7,5 @@ else()
 endif()
 kittwin_add_library(kittwin_render
   SOURCES renderer.cc sensor_model.cc frame_writer.cc
-  DEPS ${_render_geometry} kittwin_common PkgConfig::OSMESA Eigen3::Eigen
+  DEPS ${_render_geometry} kittwin_common kittwin_frame_format PkgConfig::OSMESA Eigen3::Eigen
        opencv_core opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)

@@ -5,10 +5,10 @@
 #include <cstring>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 
 #include "common/error.h"
 #include "common/file_io.h"
+#include "frame_format/frame_folder.h"
 
 namespace kittwin::render {
 namespace {
@@ -60,23 +60,7 @@ void FrameToCloud(const PosedFrame& pf, std::vector<Eigen::Vector3d>* points_W,
 }
 
 void WriteFrame(const std::filesystem::path& dir, const PosedFrame& pf) {
-  const DepthFrame& f = pf.frame;
-  CheckFrame(f);
-  EnsureDirectory(dir);
-  const int W = f.K.width, H = f.K.height;
-  cv::Mat depth(H, W, CV_16UC1, const_cast<uint16_t*>(f.depth_mm.data()));
-  WritePng(dir / "depth.png", depth);
-  if (!f.rgb.empty()) {
-    cv::Mat rgb(H, W, CV_8UC3, const_cast<uint8_t*>(f.rgb.data()));
-    cv::Mat bgr;
-    cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-    WritePng(dir / "color.png", bgr);
-  }
-  nlohmann::json cam = {
-      {"width", W},   {"height", H},  {"fx", f.K.fx},          {"fy", f.K.fy},
-      {"cx", f.K.cx}, {"cy", f.K.cy}, {"depth_unit_m", 0.001}, {"X_WC", PoseJson(pf.X_WC)}};
-  WriteFileAtomic(dir / "camera.json", cam.dump(2) + "\n");
-
+  frame_format::WriteFrameFolder(dir, pf);
   std::vector<Eigen::Vector3d> pts;
   std::vector<std::array<uint8_t, 3>> cols;
   FrameToCloud(pf, &pts, &cols);

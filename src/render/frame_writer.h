@@ -1,6 +1,5 @@
-// Frame files of a rendered (or captured) view, read back by vision/frame_io.h and src/replay:
-// DIR/depth.png (16-bit, mm, 0 = no data), DIR/color.png (8-bit RGB), DIR/camera.json
-// ({"width","height","fx","fy","cx","cy","depth_unit_m":0.001,"X_WC":[16, row-major]}),
+// Frame files of a rendered (or captured) view: the frame folder of frame_format/frame_folder.h
+// (DIR/depth.png, DIR/color.png, DIR/camera.json, read back by src/replay and `kittwin vision`),
 // DIR/truth.json (labels: part and box poses), DIR/cloud.ply (valid pixels as world points,
 // binary little-endian float xyz + uchar rgb). Throws RuntimeFailure if a file cannot be written.
 #pragma once

@@ -1,4 +1,4 @@
-# replay: recorded frames played back as an RgbdCamera (depth.png + camera.json folders).
+# replay: recorded frame folders (src/frame_format) played back as an RgbdCamera.
 kittwin_add_library(kittwin_replay
   SOURCES replay_camera.cc
-  DEPS kittwin_hw kittwin_common opencv_core opencv_imgcodecs opencv_imgproc nlohmann_json::nlohmann_json)
+  DEPS kittwin_hw kittwin_common PRIVATE_DEPS kittwin_frame_format)

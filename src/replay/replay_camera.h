@@ -1,9 +1,7 @@
-// hw::RgbdCamera that replays recorded frames in the format `kittwin render` writes: a directory
-// holding depth.png (16-bit, mm, 0 = no data), camera.json ({"width", "height", "fx", "fy", "cx",
-// "cy", "depth_unit_m", "X_WC": 16 numbers row-major}) and optionally color.png, either directly
-// or in numbered subfolders DIR/0000, DIR/0001, ... (replayed in name order). The constructor and
-// ReadRecordedFrame throw InputError naming the file and the problem; Capture() past the last
-// frame throws RuntimeFailure unless loop is set.
+// hw::RgbdCamera that replays recorded frame folders (frame_format/frame_folder.h, the format
+// `kittwin render` writes), either DIR itself or its numbered subfolders DIR/0000, DIR/0001, ...
+// (replayed in name order). The constructor and Capture() throw InputError naming the file and
+// the problem; Capture() past the last frame throws RuntimeFailure unless loop is set.
 #pragma once
 
 #include <filesystem>
@@ -14,19 +12,6 @@
 #include "hw/rgbd_camera.h"
 
 namespace kittwin::replay {
-
-/// One recorded frame: depth (+ colour if color.png exists) and the recorded camera pose.
-struct RecordedFrame {
-  DepthFrame frame;
-  std::optional<Pose> X_WC;  // from camera.json when present
-};
-
-/// Reads DIR/depth.png + DIR/camera.json (+ DIR/color.png). Throws InputError.
-RecordedFrame ReadRecordedFrame(const std::filesystem::path& dir);
-
-/// The frame folders of a recording: DIR itself if it holds depth.png, else its subfolders that
-/// do, sorted by name. Throws InputError if there are none.
-std::vector<std::filesystem::path> ListRecordedFrames(const std::filesystem::path& dir);
 
 class ReplayCamera : public hw::RgbdCamera {
  public:

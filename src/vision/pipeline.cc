@@ -9,7 +9,7 @@
 
 #include "common/error.h"
 #include "vision/debug_draw.h"
-#include "vision/frame_io.h"
+#include "frame_format/frame_folder.h"
 
 namespace kittwin::vision {
 
@@ -65,7 +65,7 @@ void DumpFrame(const PosedFrame& frame, const std::vector<ViewKind>& views,
                 views.size() == 1 ? ToString(views[0]) : "both");
   const std::filesystem::path sub = std::filesystem::path(dir) / name;
   std::filesystem::create_directories(sub);
-  WritePosedFrame(frame, sub);
+  frame_format::WriteFrameFolder(sub, frame);
   std::ofstream txt(sub / "detections.txt");
   for (const auto& d : r.detections) {
     txt << ToString(d.view) << " " << d.id << " centroid " << d.centroid_W.x() << " "

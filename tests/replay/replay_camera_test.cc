@@ -1,5 +1,6 @@
-// ReplayCamera and the recorded-frame reader: the `kittwin render` folder format, single folder
-// and numbered subfolders, and clear InputErrors for broken recordings.
+// ReplayCamera: one frame folder or numbered subfolders played in order (looping or not), the
+// recorded pose and colour passed on, and InputErrors for broken recordings (the format's own
+// rules are tested in tests/frame_format/frame_folder_test.cc).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -36,19 +37,16 @@ void WriteFrame(const fs::path& dir, uint16_t value, bool colour = false) {
 TEST(ReplayCameraTest, ReadsOneFrameFolder) {
   const fs::path d = TempDir("one");
   WriteFrame(d, 750, true);
-  const RecordedFrame r = ReadRecordedFrame(d);
-  EXPECT_EQ(r.frame.K.width, 6);
-  EXPECT_DOUBLE_EQ(r.frame.K.fx, 583.0);
-  EXPECT_EQ(r.frame.at(0, 0), 750);
-  EXPECT_EQ(r.frame.at(2, 1), 0);
-  ASSERT_TRUE(r.X_WC);
-  EXPECT_DOUBLE_EQ(r.X_WC->translation().z(), 0.9);
-  ASSERT_EQ(r.frame.rgb.size(), 6u * 4 * 3);
-  EXPECT_EQ(r.frame.rgb[0], 30);  // RGB order (the PNG is BGR 10, 20, 30)
   ReplayCamera cam(d);
   EXPECT_EQ(cam.size(), 1u);
   EXPECT_EQ(cam.Intrinsics().height, 4);
-  EXPECT_EQ(cam.Capture().at(5, 3), 750);
+  const DepthFrame f = cam.Capture();
+  EXPECT_EQ(f.at(5, 3), 750);
+  EXPECT_EQ(f.at(2, 1), 0);
+  ASSERT_EQ(f.rgb.size(), 6u * 4 * 3);
+  EXPECT_EQ(f.rgb[0], 30);  // RGB order (the PNG is BGR 10, 20, 30)
+  ASSERT_TRUE(cam.last_X_WC());
+  EXPECT_DOUBLE_EQ(cam.last_X_WC()->translation().z(), 0.9);
   EXPECT_THROW(cam.Capture(), RuntimeFailure);
   fs::remove_all(d);
 }
@@ -75,26 +73,16 @@ TEST(ReplayCameraTest, BrokenRecordingsAreInputErrors) {
   const fs::path d = TempDir("broken");
   EXPECT_THROW(ReplayCamera cam(d), InputError);  // empty
   WriteFrame(d, 500);
+  ReplayCamera cam(d);
   std::ofstream(d / "camera.json") << R"({"width": 6, "height": 4, "fx": 583.0})";
   try {
-    ReadRecordedFrame(d);
+    cam.Capture();
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("key 'fy'"), std::string::npos) << e.what();
-  }
-  std::ofstream(d / "camera.json")
-      << R"({"width": 8, "height": 4, "fx": 1, "fy": 1, "cx": 1, "cy": 1})";
-  try {
-    ReadRecordedFrame(d);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("is 6x4 but camera.json says 8x4"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("camera.json: missing key 'fy'"), std::string::npos)
         << e.what();
   }
-  cv::imwrite((d / "depth.png").string(), cv::Mat(4, 6, CV_8UC1, cv::Scalar(1)));
-  std::ofstream(d / "camera.json")
-      << R"({"width": 6, "height": 4, "fx": 1, "fy": 1, "cx": 1, "cy": 1})";
-  EXPECT_THROW(ReadRecordedFrame(d), InputError);
+  EXPECT_THROW(ReplayCamera again(d), InputError);
   fs::remove_all(d);
 }
 

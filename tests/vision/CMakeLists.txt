@@ -4,7 +4,7 @@ add_library(kittwin_vision_synthetic STATIC synthetic_scene.cc)
 target_include_directories(kittwin_vision_synthetic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kittwin_vision_synthetic PUBLIC kittwin_vision PkgConfig::POLYCLIPPING)
 
-foreach(t camera_geometry frame_io range_filter edge_detector contour_finder contour_analysis pca hungarian
+foreach(t camera_geometry range_filter edge_detector contour_finder contour_analysis pca hungarian
           matcher icp debug_sink debug_draw)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}_test.cc)
     kittwin_add_test(vision_${t}_test SOURCES ${t}_test.cc

@@ -22,7 +22,7 @@
 #include "render/sensor_model.h"
 #include "scene/layout.h"
 #include "scene/scene.h"
-#include "vision/frame_io.h"
+#include "frame_format/frame_folder.h"
 #include "vision/icp.h"
 #include "vision/pipeline.h"
 
@@ -368,8 +368,8 @@ TEST(RenderedFramesTest, SameFrameSameDetections) {
   cv::setNumThreads(threads);
   const auto dir = std::filesystem::temp_directory_path() /
                    ("kittwin_vision_determinism_" + std::to_string(::getpid()));
-  WritePosedFrame(frames[3], dir);
-  const PosedFrame back = ReadPosedFrame(dir / "depth.png", dir / "camera.json");
+  frame_format::WriteFrameFolder(dir, frames[3]);
+  const PosedFrame back = frame_format::ReadPosedFrame(dir / "depth.png", dir / "camera.json");
   std::filesystem::remove_all(dir);
   EXPECT_EQ(key(pipe.Detect(back, ViewKind::kObjects)), first[3]);
   // Fresh noise, same poses: every close look still finds its part within 1.5 mm.
