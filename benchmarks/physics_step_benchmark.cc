@@ -59,7 +59,7 @@ Grasp GraspPart0(bool all_parts) {
   const scene::Scene& s = Scene();
   const auto axes = geometry::ComputePrincipalAxes(s.parts[0].footprint);
   const Pose X_WP = BenchLayout().X_WP[0];
-  const double yaw = std::atan2(X_WP.linear()(1, 0), X_WP.linear()(0, 0));
+  const double yaw = Yaw(X_WP);
   const double dir = yaw + axes.major_angle_rad + M_PI / 2;
   const Eigen::Vector3d c = X_WP * Eigen::Vector3d(axes.centroid.x(), axes.centroid.y(), 0);
   Pose X_above = DownTool(Eigen::Vector3d(c.x(), c.y(), s.table_top_z() + 0.3), dir);

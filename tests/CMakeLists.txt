@@ -1,4 +1,4 @@
-foreach(d common frame_format geometry scene robot physics render vision planning hw sim real replay task bench app
+foreach(d common frame_format geometry mesh_io scene robot physics render vision planning hw sim real replay task bench app
     regression)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${d}/CMakeLists.txt)
     add_subdirectory(${d})

@@ -4,7 +4,7 @@ add_executable(kittwin main.cc ${KITTWIN_COMMAND_SOURCES})
 target_include_directories(kittwin PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(kittwin PRIVATE kittwin_common CLI11::CLI11)
 # Every library that exists is linked; the app is the one place that sees them all.
-foreach(lib kittwin_frame_format kittwin_geometry kittwin_scene kittwin_robot kittwin_physics kittwin_render
+foreach(lib kittwin_frame_format kittwin_geometry kittwin_mesh_io kittwin_scene kittwin_robot kittwin_physics kittwin_render
             kittwin_vision kittwin_planning kittwin_hw kittwin_sim kittwin_real
             kittwin_replay kittwin_task kittwin_bench)
   if(TARGET ${lib})

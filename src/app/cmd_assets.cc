@@ -9,7 +9,7 @@
 #include "common/error.h"
 #include "common/file_io.h"
 #include "geometry/mesh_builders.h"
-#include "geometry/mesh_io.h"
+#include "mesh_io/mesh_io.h"
 #include "geometry/polygon_ops.h"
 #include "scene/kitting_box.h"
 #include "scene/parts.h"

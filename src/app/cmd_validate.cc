@@ -15,7 +15,7 @@ namespace {
 
 constexpr double kRadToDeg = 180.0 / M_PI;
 
-double YawDeg(const Pose& X) { return std::atan2(X.linear()(1, 0), X.linear()(0, 0)) * kRadToDeg; }
+double YawDeg(const Pose& X) { return Yaw(X) * kRadToDeg; }
 
 void PrintParams(const char* name, const ParamSet& p) {
   std::printf("  %-9s", name);

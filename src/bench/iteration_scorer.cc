@@ -119,7 +119,7 @@ void IterationScorer::LogTurnNeeded(TaskEvent e, int part) const {
   const Pose X_WPi = world_.TruePocketPose(pocket) * scene_.box.pockets[pocket].X_HP;
   const Eigen::Matrix3d R = world_.TruePartPose(part).linear();
   const double need = std::remainder(
-      std::atan2(X_WPi(1, 0), X_WPi(0, 0)) - std::atan2(R(1, 0), R(0, 0)), 2 * M_PI);
+      Yaw(X_WPi) - Yaw(R), 2 * M_PI);
   KITTWIN_LOG(kDebug, "truth: " << scene_.parts[part].name << " needs a turn of "
                                 << need * 180 / M_PI << " deg "
                                 << (e == TaskEvent::kFinalGraspClosed ? "in the hand"
@@ -138,7 +138,7 @@ void IterationScorer::LogMovedInHand(TaskEvent e, int part, const task::AttemptR
     const Eigen::Matrix3d R = X_TP_grasp_->linear().transpose() * X_TP.linear();
     KITTWIN_LOG(kDebug, "truth: " << scene_.parts[part].name << " moved in the hand by ("
                                   << d.transpose() << ") mm, turned "
-                                  << std::atan2(R(1, 0), R(0, 0)) * 180 / M_PI
+                                  << Yaw(R) * 180 / M_PI
                                   << " deg about the tool axis, before the release");
     X_TP_grasp_.reset();
     LogHangsOffPocket(part, tool, a);
@@ -153,7 +153,7 @@ void IterationScorer::LogHangsOffPocket(int part, int tool, const task::AttemptR
   const Pose X_WP = world_.TruePartPose(part);
   const Eigen::Vector2d off = (X_WP.translation() - X_WPi.translation()).head<2>() * 1e3;
   const double turn = std::remainder(
-      std::atan2(X_WP(1, 0), X_WP(0, 0)) - std::atan2(X_WPi(1, 0), X_WPi(0, 0)), 2 * M_PI);
+      Yaw(X_WP) - Yaw(X_WPi), 2 * M_PI);
   const Eigen::Vector2d aim = (a.place_aim_W - X_WPi.translation().head<2>()) * 1e3;
   const Eigen::Vector2d tool_off =
       (world_.LinkPose(tool).translation().head<2>() - a.place_target_W) * 1e3;
@@ -172,7 +172,7 @@ void IterationScorer::LogCentroid(TaskEvent e, int part) const {
   KITTWIN_LOG(kDebug,
               "truth: " << scene_.parts[part].name << " centroid at "
                         << (X_WP * Eigen::Vector3d(c.x(), c.y(), 0)).head<2>().transpose()
-                        << " yaw " << std::atan2(R(1, 0), R(0, 0)) * 180 / M_PI
+                        << " yaw " << Yaw(R) * 180 / M_PI
                         << (e == TaskEvent::kGraspClosed ? " held" : " after the release"));
 }
 

@@ -6,10 +6,6 @@
 
 namespace kittwin::bench {
 
-namespace {
-double Yaw(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
-}  // namespace
-
 PocketScore ScoreInPocket(const scene::PartSpec& part, const Pose& X_WP,
                           const scene::Pocket& pocket, const Pose& X_WH, double tolerance_m) {
   PocketScore s;

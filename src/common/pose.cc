@@ -45,6 +45,10 @@ Pose FromRowMajor(const std::array<double, 16>& m) {
   return X;
 }
 
+double Yaw(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
+
+double Yaw(const Pose& X) { return Yaw(X.linear()); }
+
 double AngleBetween(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
   return Eigen::AngleAxisd(a.transpose() * b).angle();
 }

@@ -19,6 +19,11 @@ Eigen::Vector3d RpyFromRotation(const Eigen::Matrix3d& R);
 std::array<double, 16> ToRowMajor(const Pose& X);
 Pose FromRowMajor(const std::array<double, 16>& m);
 
+/// Yaw (rad, in [-pi, pi]) of a rotation about W z: the angle of its x axis in the xy plane,
+/// atan2(R(1,0), R(0,0)). The one definition the task, the scene and the scoring use.
+double Yaw(const Eigen::Matrix3d& R);
+double Yaw(const Pose& X);
+
 /// Rotation angle (rad) between two rotations.
 double AngleBetween(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b);
 

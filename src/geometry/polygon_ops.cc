@@ -810,6 +810,30 @@ Eigen::AlignedBox2d Bounds(const Polygon& polygon) {
   return box;
 }
 
+AreaMoments RingMoments(const Ring& ring, const Eigen::Vector2d& origin) {
+  AreaMoments m;
+  const size_t n = ring.size();
+  for (size_t i = 0; i < n; ++i) {
+    const V2 p = ring[i] - origin, q = ring[(i + 1) % n] - origin;
+    const double c = p.x() * q.y() - q.x() * p.y();
+    m.m00 += c;
+    m.m10 += c * (p.x() + q.x());
+    m.m01 += c * (p.y() + q.y());
+    m.m20 += c * (p.x() * p.x() + p.x() * q.x() + q.x() * q.x());
+    m.m02 += c * (p.y() * p.y() + p.y() * q.y() + q.y() * q.y());
+    m.m11 += c * (2 * p.x() * p.y() + p.x() * q.y() + q.x() * p.y() + 2 * q.x() * q.y());
+  }
+  m.m00 /= 2;
+  m.m10 /= 6;
+  m.m01 /= 6;
+  m.m20 /= 12;
+  m.m02 /= 12;
+  m.m11 /= 24;
+  return m;
+}
+
+// Its own absolute-coordinate sums, not RingMoments: a round part's axis (No.1's ring) is set by
+// the last bits of these sums, and `kittwin validate` prints the width across it.
 PrincipalAxes ComputePrincipalAxes(const Polygon& polygon) {
   const Polygon p = Normalized(polygon);
   double A = 0, Sx = 0, Sy = 0, Sxx = 0, Syy = 0, Sxy = 0;
@@ -869,6 +893,30 @@ Ring ConvexHull(const std::vector<Eigen::Vector2d>& input) {
   }
   hull.resize(k - 1);
   return hull;
+}
+
+Ring GrowMitred(const Ring& ring, double margin_m, double min_cos) {
+  if (ring.size() < 3) return ring;
+  Ring out;
+  const size_t n = ring.size();
+  for (size_t i = 0; i < n; ++i) {
+    const V2& prev = ring[(i + n - 1) % n];
+    const V2& cur = ring[i];
+    const V2& next = ring[(i + 1) % n];
+    // Outward normals of the two edges (CCW ring: outward = edge direction turned clockwise).
+    const V2 e1 = (cur - prev).normalized(), e2 = (next - cur).normalized();
+    const V2 n1(e1.y(), -e1.x()), n2(e2.y(), -e2.x());
+    V2 bis = n1 + n2;
+    const double len = bis.norm();
+    if (len < 1e-12) {
+      out.push_back(cur + margin_m * n1);
+      continue;
+    }
+    bis /= len;
+    const double c = std::max(min_cos, bis.dot(n1));
+    out.push_back(cur + bis * (margin_m / c));
+  }
+  return out;
 }
 
 double MinAreaRectangleYaw(const Polygon& polygon) {

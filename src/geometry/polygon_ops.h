@@ -92,6 +92,15 @@ Eigen::Isometry2d Pose2(double x, double y, double yaw);
 /// Axis-aligned bounds of a polygon's outer ring.
 Eigen::AlignedBox2d Bounds(const Polygon& polygon);
 
+/// Area moments of a ring about `origin` by Green's theorem: m00 the area (m^2), m10 and m01 the
+/// first moments (m^3), m20, m02 and m11 the second ones (m^4), all signed by the ring's
+/// orientation (positive counter-clockwise), so a clockwise hole's moments subtract when added.
+/// Taken about a point near the ring (e.g. its first vertex) they keep their precision.
+struct AreaMoments {
+  double m00 = 0, m10 = 0, m01 = 0, m20 = 0, m02 = 0, m11 = 0;
+};
+AreaMoments RingMoments(const Ring& ring, const Eigen::Vector2d& origin);
+
 /// Principal axes of the polygon's area (second moments about the centroid): `major_angle_rad`
 /// is the direction of largest extent; `major_width_m` and `minor_width_m` are the polygon's
 /// extents along the major and minor axes (the minor one is what a gripper closes across).
@@ -107,7 +116,14 @@ PrincipalAxes ComputePrincipalAxes(const Polygon& polygon);
 /// area, found over the outer ring's convex-hull edge directions.
 double MinAreaRectangleYaw(const Polygon& polygon);
 
-/// Convex hull of points, counter-clockwise, without collinear points.
+/// Convex hull of points, counter-clockwise, without collinear points (monotone chain); fewer
+/// than 3 distinct points are returned as they are, sorted.
 Ring ConvexHull(const std::vector<Eigen::Vector2d>& points);
+
+/// A counter-clockwise ring grown outwards by `margin_m` with mitred joins: each vertex pushed
+/// along its corner's bisector by margin_m / cos(half the turn), the cosine clamped at `min_cos`
+/// so a sharp corner moves at most margin_m / min_cos. Fewer than 3 points: returned as they are.
+/// (Offset is the round-joined, exact grow of any polygon.)
+Ring GrowMitred(const Ring& ring, double margin_m, double min_cos = 0.2);
 
 }  // namespace kittwin::geometry

@@ -7,9 +7,11 @@
 #include <cstdint>
 #include <string>
 
+#include "robot/gripper_mode.h"
+
 namespace kittwin::hw {
 
-enum class GripperMode : uint8_t { kBasic = 0, kPinch = 1, kWide = 2, kScissor = 3 };
+using GripperMode = robot::GripperMode;  // the robot model's enum, not a copy of it
 
 /// The status registers, named as in the data sheet. Index 0..3 = fingers A, B, C and scissor S.
 struct GripperStatus {

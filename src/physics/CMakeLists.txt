@@ -2,5 +2,5 @@
 if(TARGET kittwin_scene AND TARGET kittwin_robot)
   kittwin_add_library(kittwin_physics
     SOURCES contact_normals.cc prism_shapes.cc world.cc
-    DEPS kittwin_scene kittwin_robot PkgConfig::BULLET)
+    DEPS kittwin_scene kittwin_robot PkgConfig::BULLET PRIVATE_DEPS kittwin_mesh_io)
 endif()

@@ -19,7 +19,7 @@
 
 #include "common/error.h"
 #include "geometry/mesh_builders.h"
-#include "geometry/mesh_io.h"
+#include "mesh_io/mesh_io.h"
 #include "geometry/polygon_ops.h"
 #include "physics/contact_normals.h"
 #include "physics/prism_shapes.h"

@@ -9,10 +9,9 @@
 #include <vector>
 
 #include "common/pose.h"
+#include "robot/gripper_mode.h"
 
 namespace kittwin::robot {
-
-enum class GripperMode { kBasic = 0, kPinch = 1, kWide = 2, kScissor = 3 };
 
 /// Joint ranges (rad) of the data sheet.
 struct GripperRanges {

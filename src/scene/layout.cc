@@ -13,7 +13,6 @@ namespace {
 
 using geometry::Polygon;
 
-double Yaw(const Pose& X) { return std::atan2(X.linear()(1, 0), X.linear()(0, 0)); }
 
 Polygon InWorld(const Polygon& p, const Pose& X) {
   return geometry::Transformed(p,

@@ -9,7 +9,6 @@
 namespace kittwin::sim {
 
 namespace {
-robot::GripperMode ToRobot(hw::GripperMode m) { return static_cast<robot::GripperMode>(m); }
 constexpr double kDeg = M_PI / 180.0;
 // The no-contact table's rate of the phalanx that closes first, per count (rad).
 constexpr double kProximalRate = (70.0 / 148.0) * kDeg;
@@ -34,7 +33,7 @@ SimGripper::SimGripper(physics::World& world, SimClock& clock, const SimGripperO
 }
 
 void SimGripper::ResetTo(uint8_t p) {
-  const robot::GripperJoints gj = robot::GripperJointsAt(p, ToRobot(mode_));
+  const robot::GripperJoints gj = robot::GripperJointsAt(p, mode_);
   const robot::FingerAngles* fa[3] = {&gj.a, &gj.b, &gj.c};
   for (int f = 0; f < 3; ++f) {
     Finger& F = fingers_[f];
@@ -57,7 +56,7 @@ void SimGripper::ResetTo(uint8_t p) {
 std::array<double, 3> SimGripper::Targets(const Finger& F) const {
   // No contact: the data sheet's table at the actuator position. A stopped phalanx keeps its
   // angle; the travel after it stopped goes to the next phalanx, at the rate the stopped one had.
-  const double pe = robot::EffectivePosition(F.g, ToRobot(mode_));
+  const double pe = robot::EffectivePosition(F.g, mode_);
   const robot::FingerAngles free = robot::FingerAnglesAt(pe);
   std::array<double, 3> t = {free.proximal, free.middle, free.distal};
   const robot::GripperRanges r;
@@ -65,7 +64,7 @@ std::array<double, 3> SimGripper::Targets(const Finger& F) const {
     const double extra = std::max(0.0, F.g - F.lock_g[0]);
     t[0] = F.lock_angle[0];
     const robot::FingerAngles at_lock =
-        robot::FingerAnglesAt(robot::EffectivePosition(F.lock_g[0], ToRobot(mode_)));
+        robot::FingerAnglesAt(robot::EffectivePosition(F.lock_g[0], mode_));
     t[1] = std::clamp(at_lock.middle + kProximalRate * extra + (free.middle - at_lock.middle),
                       r.middle_lo, r.middle_hi);
     t[2] = at_lock.distal;  // the tip stops turning back once the base is held
@@ -88,7 +87,7 @@ void SimGripper::Servo(double /*t*/) {
   const double counts_per_s = 255.0 * speed_m_s / options_.finger_stroke_m;
   for (int s = 0; s < 2; ++s) {
     if (scissor_[s] < 0) continue;
-    const double target = robot::ScissorAngle(ToRobot(mode_));
+    const double target = robot::ScissorAngle(mode_);
     world_.SetJointMotor(scissor_[s], target, 0.0, options_.kp, 1.0, 10.0);
   }
   // Stopped on a part that is no longer there (no finger touches anything): the actuators drive
@@ -146,7 +145,7 @@ void SimGripper::Servo(double /*t*/) {
           F.opening = true;
           F.open_g0 = F.g;
           const robot::FingerAngles table =
-              robot::FingerAnglesAt(robot::EffectivePosition(F.g, ToRobot(mode_)));
+              robot::FingerAnglesAt(robot::EffectivePosition(F.g, mode_));
           const double free[3] = {table.proximal, table.middle, table.distal};
           for (int k = 0; k < 3; ++k) {
             F.open_offset[k] = world_.JointPosition(F.joint[k]) - free[k];

@@ -3,7 +3,7 @@
 # time and by tests/task/task_layering_test (sources) so that no success rate is ever a lie.
 set(KITTWIN_TASK_SOURCES strategy_params.cc task_report.cc order.cc moves.cc obstacles.cc hand.cc
     look.cc grasp.cc place.cc task_geometry.cc kitting_task.cc)
-set(KITTWIN_TASK_DEPS kittwin_hw kittwin_robot kittwin_common Eigen3::Eigen)
+set(KITTWIN_TASK_DEPS kittwin_hw kittwin_robot kittwin_geometry kittwin_common Eigen3::Eigen)
 if(TARGET kittwin_vision)
   list(APPEND KITTWIN_TASK_SOURCES vision_perception.cc)
   list(APPEND KITTWIN_TASK_DEPS kittwin_vision)

@@ -197,7 +197,7 @@ void Hand::UseMode(hw::GripperMode mode) {
   const bool first = !mode_.has_value();
   mode_ = mode;
   ports_.hw.gripper->SetMode(mode);
-  ports_.motion.SetFingerMode(static_cast<robot::GripperMode>(mode));
+  ports_.motion.SetFingerMode(mode);
   SetOpening(opening_);  // the reaches of the same opening in the new mode
   if (!first && p_.mode_change_s > 0) ports_.hw.clock->Sleep(p_.mode_change_s);
 }

@@ -43,7 +43,7 @@ Moves::Moves(const TaskPorts& ports, Obstacles& obstacles, const MoveParams& p)
 
 double Moves::CurrentYaw() const {
   const Eigen::Matrix3d R = ports_.cell.X_WR.linear() * ports_.hw.arm->GetState().X_BF.linear();
-  return std::atan2(R(1, 0), R(0, 0));
+  return Yaw(R);
 }
 
 Move Moves::Execute(const MotionPlan& plan, AttemptReport* a, const std::string& stage) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <string>
 
+#include "geometry/polygon_ops.h"
 #include "task/task_geometry.h"
 
 namespace kittwin::task {
@@ -44,7 +45,7 @@ void Obstacles::Set(int skip_object, std::optional<PerceivedObstacle> extra) {
       top = std::max(top, h.top_z_W);
     }
     // The plate itself is not seen, only its pockets: its hull grown by a wall's width.
-    obs.push_back({"box", Grow(ConvexHull(pts), 0.015), table_z, top});
+    obs.push_back({"box", geometry::GrowMitred(geometry::ConvexHull(pts), 0.015), table_z, top});
   }
   ports_.motion.SetObstacles(obs);
 }

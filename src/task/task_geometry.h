@@ -1,7 +1,8 @@
 // The pose arithmetic of the kitting strategy, free of hardware: flange poses that put the camera
 // or the tool point above a point looking/approaching straight down, the grasp yaw across a
 // principal axis, the carried offset of a part between the grasping and the placing pose (the
-// paper's "axis swap", for any pair of yaws), yaw wrapping and a convex hull. Metres, radians, W.
+// paper's "axis swap", for any pair of yaws), yaw wrapping and widths. Metres, radians, W. (Hulls
+// and grown outlines are geometry/polygon_ops.h's.)
 #pragma once
 
 #include <Eigen/Core>
@@ -37,15 +38,8 @@ double GraspYaw(std::optional<double> principal_rad, const std::string& closing_
 Eigen::Vector2d CarriedOffset(const Eigen::Vector2d& offset_at_grasp_W, double yaw_grasp,
                               double yaw_place);
 
-/// Counter-clockwise convex hull of points (monotone chain); fewer than 3 distinct points are
-/// returned as they are.
-std::vector<Eigen::Vector2d> ConvexHull(std::vector<Eigen::Vector2d> points);
-
 /// Extent of `outline` across the axis at `axis_rad` (along its normal, the direction the fingers
 /// close in a grasp across the axis); 0 for an empty outline.
 double WidthAcross(const std::vector<Eigen::Vector2d>& outline, double axis_rad);
-
-/// The hull grown outwards by `margin_m` (each vertex pushed along its bisector).
-std::vector<Eigen::Vector2d> Grow(const std::vector<Eigen::Vector2d>& hull, double margin_m);
 
 }  // namespace kittwin::task

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "geometry/polygon_ops.h"
+
 namespace kittwin::vision {
 
 Pca::Params Pca::Params::Read(const ParamSet& s) {
@@ -14,26 +16,11 @@ Axis Pca::Compute(const std::vector<Eigen::Vector2d>& poly) const {
   Axis a;
   const size_t n = poly.size();
   if (n < 3) return a;
-  // Area moments by Green's theorem, relative to the first vertex for precision.
+  // Area moments relative to the first vertex for precision.
   const Eigen::Vector2d o = poly[0];
-  double m00 = 0, m10 = 0, m01 = 0, m20 = 0, m02 = 0, m11 = 0;
-  for (size_t i = 0; i < n; ++i) {
-    const Eigen::Vector2d p = poly[i] - o, q = poly[(i + 1) % n] - o;
-    const double c = p.x() * q.y() - q.x() * p.y();
-    m00 += c;
-    m10 += c * (p.x() + q.x());
-    m01 += c * (p.y() + q.y());
-    m20 += c * (p.x() * p.x() + p.x() * q.x() + q.x() * q.x());
-    m02 += c * (p.y() * p.y() + p.y() * q.y() + q.y() * q.y());
-    m11 += c * (2 * p.x() * p.y() + p.x() * q.y() + q.x() * p.y() + 2 * q.x() * q.y());
-  }
-  m00 /= 2;
-  if (std::abs(m00) < 1e-15) return a;
-  m10 /= 6;
-  m01 /= 6;
-  m20 /= 12;
-  m02 /= 12;
-  m11 /= 24;
+  const geometry::AreaMoments m = geometry::RingMoments(poly, o);
+  if (std::abs(m.m00) < 1e-15) return a;
+  const double m00 = m.m00, m10 = m.m10, m01 = m.m01, m20 = m.m20, m02 = m.m02, m11 = m.m11;
   const double cx = m10 / m00, cy = m01 / m00;
   const double mu20 = m20 / m00 - cx * cx, mu02 = m02 / m00 - cy * cy,
                mu11 = m11 / m00 - cx * cy;

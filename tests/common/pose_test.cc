@@ -29,5 +29,12 @@ TEST(PoseTest, AngleBetween) {
               0.5, 1e-12);
 }
 
+TEST(PoseTest, YawIsTheAngleOfTheXAxisAboutZ) {
+  EXPECT_NEAR(Yaw(PoseFromXyzRpy(1, 2, 3, 0, 0, 0.7)), 0.7, 1e-15);
+  EXPECT_NEAR(Yaw(PoseFromXyzRpy(0, 0, 0, 0, 0, -3.0).linear()), -3.0, 1e-15);
+  // A flange pointing down (turned half a turn about x) keeps the yaw of its x axis.
+  EXPECT_NEAR(Yaw(PoseFromXyzRpy(0, 0, 0, M_PI, 0, 1.2)), 1.2, 1e-15);
+}
+
 }  // namespace
 }  // namespace kittwin

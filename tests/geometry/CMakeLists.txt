@@ -1,3 +1,2 @@
 kittwin_add_test(polygon_ops_test SOURCES polygon_ops_test.cc DEPS kittwin_geometry)
 kittwin_add_test(mesh_builders_test SOURCES mesh_builders_test.cc DEPS kittwin_geometry)
-kittwin_add_test(mesh_io_test SOURCES mesh_io_test.cc DEPS kittwin_geometry)

@@ -300,6 +300,40 @@ TEST(PolygonOpsTest, ConvexHull) {
   const Ring hull = ConvexHull(pts);
   EXPECT_EQ(hull.size(), 4u);
   EXPECT_NEAR(SignedArea(hull), 1.0, 1e-15);
+  // Repeated and interior points drop out; two distinct points come back sorted.
+  EXPECT_EQ(ConvexHull({{1, 0}, {0, 0}, {1, 0}}), (Ring{{0, 0}, {1, 0}}));
+}
+
+TEST(PolygonOpsTest, RingMomentsAboutAnOrigin) {
+  // A 2 x 1 rectangle with its corner at the origin: area 2, centroid (1, 0.5), second moments
+  // int x^2 = 8/3, int y^2 = 2/3, int xy = 1.
+  const Ring r{{2, 3}, {4, 3}, {4, 4}, {2, 4}};
+  const AreaMoments m = RingMoments(r, {2, 3});
+  EXPECT_NEAR(m.m00, 2.0, 1e-12);
+  EXPECT_NEAR(m.m10 / m.m00, 1.0, 1e-12);
+  EXPECT_NEAR(m.m01 / m.m00, 0.5, 1e-12);
+  EXPECT_NEAR(m.m20, 8.0 / 3, 1e-12);
+  EXPECT_NEAR(m.m02, 2.0 / 3, 1e-12);
+  EXPECT_NEAR(m.m11, 1.0, 1e-12);
+  // Clockwise, every moment changes sign (a hole subtracts).
+  const AreaMoments cw = RingMoments(Ring(r.rbegin(), r.rend()), {2, 3});
+  EXPECT_NEAR(cw.m00, -2.0, 1e-12);
+  EXPECT_NEAR(cw.m11, -1.0, 1e-12);
+}
+
+TEST(PolygonOpsTest, GrowMitredPushesCornersAlongTheirBisectors) {
+  const Ring square{{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  const Ring grown = GrowMitred(square, 0.1);
+  ASSERT_EQ(grown.size(), 4u);
+  for (const auto& p : grown) {
+    EXPECT_NEAR(std::abs(p.x() - 0.5), 0.6, 1e-12);
+    EXPECT_NEAR(std::abs(p.y() - 0.5), 0.6, 1e-12);
+  }
+  // A needle's tip moves by margin / min_cos at most, not by the full mitre.
+  const Ring needle{{0, 0}, {10, 0.5}, {0, 1}};
+  EXPECT_NEAR((GrowMitred(needle, 0.1)[1] - needle[1]).norm(), 0.1 / 0.2, 1e-12);
+  EXPECT_NEAR((GrowMitred(needle, 0.1, 0.5)[1] - needle[1]).norm(), 0.1 / 0.5, 1e-12);
+  EXPECT_EQ(GrowMitred({{0, 0}, {1, 0}}, 0.1).size(), 2u);
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 kittwin_add_test(yaml_reader_test SOURCES yaml_reader_test.cc DEPS kittwin_scene)
-kittwin_add_test(parts_test SOURCES parts_test.cc DEPS kittwin_scene)
+kittwin_add_test(parts_test SOURCES parts_test.cc DEPS kittwin_scene kittwin_mesh_io)
 kittwin_add_test(kitting_box_test SOURCES kitting_box_test.cc DEPS kittwin_scene)
 kittwin_add_test(scene_test SOURCES scene_test.cc DEPS kittwin_scene)
 kittwin_add_test(layout_test SOURCES layout_test.cc DEPS kittwin_scene)

@@ -16,7 +16,7 @@ using geometry::Polygon;
 using geometry::Ring;
 
 Polygon InBox(const Polygon& p, const Pose& X_BA) {
-  const double yaw = std::atan2(X_BA.linear()(1, 0), X_BA.linear()(0, 0));
+  const double yaw = Yaw(X_BA);
   return geometry::Transformed(
       p, geometry::Pose2(X_BA.translation().x(), X_BA.translation().y(), yaw));
 }

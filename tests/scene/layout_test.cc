@@ -17,7 +17,7 @@ TEST(LayoutTest, PaperLayoutsAreValid) {
     Rng rng = Rng::ForIteration(s.seed, i).Derive("layout");
     const Layout L = SampleLayout(s, rng);
     EXPECT_EQ(CheckLayout(s, L, 0.03 - 1e-4), "") << "iteration " << i;
-    const double yaw = std::atan2(L.X_WB.linear()(1, 0), L.X_WB.linear()(0, 0));
+    const double yaw = Yaw(L.X_WB);
     min_yaw = std::min(min_yaw, yaw), max_yaw = std::max(max_yaw, yaw);
     // Every pocket pose is the box pose times the pocket's pose in the box.
     for (size_t p = 0; p < s.parts.size(); ++p) {

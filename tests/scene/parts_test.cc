@@ -6,7 +6,7 @@
 
 #include "common/error.h"
 #include "geometry/mesh_builders.h"
-#include "geometry/mesh_io.h"
+#include "mesh_io/mesh_io.h"
 #include "geometry/polygon_ops.h"
 
 namespace kittwin::scene {

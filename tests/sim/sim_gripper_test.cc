@@ -180,7 +180,7 @@ hw::GripperMode GraspMode() {
 
 double FingerReach() {
   return robot::FingerEnvelopeOf(GripperModel(), 0, 255,
-                                 static_cast<robot::GripperMode>(GraspMode()))
+                                 GraspMode())
       .reach_m;
 }
 

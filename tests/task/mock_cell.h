@@ -80,8 +80,7 @@ struct FakeWorld {
     return out;
   }
   double ToolYaw() const {
-    const Eigen::Matrix3d& R = X_WT.linear();
-    return std::atan2(R(1, 0), R(0, 0));
+    return Yaw(X_WT);
   }
   Eigen::Vector2d ToolXy() const { return X_WT.translation().head<2>(); }
   // Held objects follow the tool.
@@ -299,7 +298,7 @@ class MockPerception : public Perception {
       if (static_cast<int>(i) == hidden && hide_looks > 0 && (o.xy - c).norm() < 0.02) {
         --hide_looks;
         const Eigen::Matrix3d& R = f.X_WC.linear();
-        hidden_yaws.push_back(std::atan2(R(1, 0), R(0, 0)));
+        hidden_yaws.push_back(Yaw(R));
         continue;
       }
       Blob b;

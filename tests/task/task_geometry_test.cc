@@ -66,22 +66,5 @@ TEST(TaskGeometry, WidthAcrossTheAxis) {
   EXPECT_EQ(WidthAcross({}, 0.3), 0.0);
 }
 
-TEST(TaskGeometry, ConvexHullAndGrow) {
-  const auto hull = ConvexHull({{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0.5, 0.5}, {1, 0}});
-  ASSERT_EQ(hull.size(), 4u);
-  double area = 0;
-  for (size_t i = 0; i < hull.size(); ++i) {
-    const auto& a = hull[i];
-    const auto& b = hull[(i + 1) % hull.size()];
-    area += a.x() * b.y() - b.x() * a.y();
-  }
-  EXPECT_NEAR(area / 2, 1.0, 1e-12);  // counter-clockwise
-  const auto grown = Grow(hull, 0.1);
-  for (const auto& p : grown) {
-    EXPECT_NEAR(std::abs(p.x() - 0.5), 0.6, 1e-12);
-    EXPECT_NEAR(std::abs(p.y() - 0.5), 0.6, 1e-12);
-  }
-}
-
 }  // namespace
 }  // namespace kittwin::task

@@ -30,7 +30,6 @@ namespace kittwin::vision {
 namespace {
 
 double WrapPi(double a) { return std::remainder(a, 2 * M_PI); }
-double Yaw(const Pose& X) { return std::atan2(X.linear()(1, 0), X.linear()(0, 0)); }
 
 class Cell {
  public:

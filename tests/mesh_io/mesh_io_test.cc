@@ -1,4 +1,4 @@
-#include "geometry/mesh_io.h"
+#include "mesh_io/mesh_io.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include "common/error.h"
 #include "geometry/mesh_builders.h"
 #include "geometry/polygon_ops.h"
-#include "test_shapes.h"
+#include "../geometry/test_shapes.h"
 
 namespace kittwin::geometry {
 namespace {

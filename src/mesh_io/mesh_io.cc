@@ -1,4 +1,4 @@
-#include "geometry/mesh_io.h"
+#include "mesh_io/mesh_io.h"
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
