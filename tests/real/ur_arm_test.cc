@@ -76,6 +76,34 @@ bool ReceivedStopProgram(const UrControllerPeer& peer) {
   return false;
 }
 
+// A 0.5 rad move of the base on an arm whose peer strikes `fault` after 20 setpoints; the peer
+// options and the arm's config can be adjusted before the move.
+struct FaultMidMove {
+  static UrPeerOptions Options(UrPeerOptions::Fault fault, double slow_packet_delay_s) {
+    UrPeerOptions o;
+    o.q0 = Home();
+    o.fault = fault;
+    o.fault_after_setpoints = 20;
+    if (slow_packet_delay_s > 0) o.slow_packet_delay_s = slow_packet_delay_s;
+    return o;
+  }
+  static UrArmConfig Config(const UrControllerPeer& peer, double watchdog_s) {
+    UrArmConfig c = ConfigFor(peer);
+    if (watchdog_s > 0) c.watchdog_s = watchdog_s;
+    return c;
+  }
+  FaultMidMove(UrPeerOptions::Fault fault, double slow_packet_delay_s = 0, double watchdog_s = 0)
+      : peer(Options(fault, slow_packet_delay_s)), arm(Config(peer, watchdog_s)) {
+    arm.Connect();
+    q1[0] += 0.5;
+    r = arm.Execute(Move(Home(), q1, 1.0));
+  }
+  UrControllerPeer peer;
+  UrArm arm;
+  robot::JointVector q1 = Home();
+  hw::MotionResult r;
+};
+
 TEST(UrArmTest, ConnectsUploadsTheControlProgramAndReportsState) {
   UrPeerOptions o;
   o.q0 = Home();
@@ -212,73 +240,45 @@ TEST(UrArmTest, ConnectFailsClearlyWhenTheProgramCannotStart) {
 }
 
 TEST(UrArmTest, ProtectiveStopMidMoveStopsAndIsNotRetried) {
-  UrPeerOptions o;
-  o.q0 = Home();
-  o.fault = UrPeerOptions::Fault::kProtectiveStop;
-  o.fault_after_setpoints = 20;
-  UrControllerPeer peer(o);
-  UrArm arm(ConfigFor(peer));
-  arm.Connect();
-  robot::JointVector q1 = Home();
-  q1[0] += 0.5;
-  const hw::MotionResult r = arm.Execute(Move(Home(), q1, 1.0));
-  EXPECT_EQ(r.status, hw::MotionStatus::kProtectiveStop);
-  EXPECT_NE(r.message.find("protective stop"), std::string::npos) << r.message;
-  EXPECT_TRUE(peer.fault_struck());
+  FaultMidMove m(UrPeerOptions::Fault::kProtectiveStop);
+  EXPECT_EQ(m.r.status, hw::MotionStatus::kProtectiveStop);
+  EXPECT_NE(m.r.message.find("protective stop"), std::string::npos) << m.r.message;
+  EXPECT_TRUE(m.peer.fault_struck());
   // Stopped short of the goal, never resent; a stop command followed.
-  EXPECT_GT((peer.q() - q1).cwiseAbs().maxCoeff(), 0.1);
-  EXPECT_TRUE(Eventually([&] { return HasStopCommand(peer.commands()); }));
-  EXPECT_EQ(MotionCommands(peer.commands()), 1);
+  EXPECT_GT((m.peer.q() - m.q1).cwiseAbs().maxCoeff(), 0.1);
+  EXPECT_TRUE(Eventually([&] { return HasStopCommand(m.peer.commands()); }));
+  EXPECT_EQ(MotionCommands(m.peer.commands()), 1);
   // While the stop lasts, further motion is refused.
-  const hw::MotionResult again = arm.Execute(Move(arm.GetState().q, q1, 1.0));
+  const hw::MotionResult again = m.arm.Execute(Move(m.arm.GetState().q, m.q1, 1.0));
   EXPECT_EQ(again.status, hw::MotionStatus::kRejected);
-  EXPECT_EQ(MotionCommands(peer.commands()), 1);
+  EXPECT_EQ(MotionCommands(m.peer.commands()), 1);
 }
 
 TEST(UrArmTest, DroppedConnectionMidMoveStopsAndIsNotRetried) {
-  UrPeerOptions o;
-  o.q0 = Home();
-  o.fault = UrPeerOptions::Fault::kDropConnection;
-  o.fault_after_setpoints = 20;
-  UrControllerPeer peer(o);
-  UrArm arm(ConfigFor(peer));
-  arm.Connect();
-  robot::JointVector q1 = Home();
-  q1[0] += 0.5;
-  const hw::MotionResult r = arm.Execute(Move(Home(), q1, 1.0));
-  EXPECT_EQ(r.status, hw::MotionStatus::kConnectionLost) << r.message;
-  EXPECT_NE(r.message.find("closed"), std::string::npos) << r.message;
+  FaultMidMove m(UrPeerOptions::Fault::kDropConnection);
+  EXPECT_EQ(m.r.status, hw::MotionStatus::kConnectionLost) << m.r.message;
+  EXPECT_NE(m.r.message.find("closed"), std::string::npos) << m.r.message;
   // RTDE is gone: the stop goes over the script port.
-  EXPECT_TRUE(Eventually([&] { return ReceivedStopProgram(peer); }));
-  EXPECT_EQ(MotionCommands(peer.commands()), 1);
-  EXPECT_FALSE(arm.connected());
-  const hw::MotionResult again = arm.Execute(Move(Home(), q1, 1.0));
+  EXPECT_TRUE(Eventually([&] { return ReceivedStopProgram(m.peer); }));
+  EXPECT_EQ(MotionCommands(m.peer.commands()), 1);
+  EXPECT_FALSE(m.arm.connected());
+  const hw::MotionResult again = m.arm.Execute(Move(Home(), m.q1, 1.0));
   EXPECT_NE(again.status, hw::MotionStatus::kDone);
   EXPECT_NE(again.message.find("Connect() again"), std::string::npos) << again.message;
-  EXPECT_EQ(MotionCommands(peer.commands()), 1);
+  EXPECT_EQ(MotionCommands(m.peer.commands()), 1);
 }
 
 TEST(UrArmTest, LateStatePackageCountsAsLostConnection) {
-  UrPeerOptions o;
-  o.q0 = Home();
-  o.fault = UrPeerOptions::Fault::kSlowPacket;
-  o.fault_after_setpoints = 20;
-  o.slow_packet_delay_s = 0.5;
-  UrControllerPeer peer(o);
-  UrArmConfig c = ConfigFor(peer);
-  c.watchdog_s = 0.1;  // the 100 ms
-  UrArm arm(c);
-  arm.Connect();
-  robot::JointVector q1 = Home();
-  q1[0] += 0.5;
-  const hw::MotionResult r = arm.Execute(Move(Home(), q1, 1.0));
-  EXPECT_EQ(r.status, hw::MotionStatus::kConnectionLost) << r.message;
-  EXPECT_NE(r.message.find("no state package"), std::string::npos) << r.message;
-  EXPECT_TRUE(Eventually([&] { return HasStopCommand(peer.commands()); }));
-  EXPECT_TRUE(Eventually([&] { return ReceivedStopProgram(peer); }));
-  EXPECT_EQ(MotionCommands(peer.commands()), 1);
-  EXPECT_EQ(arm.Execute(Move(arm.GetState().q, q1, 1.0)).status, hw::MotionStatus::kConnectionLost);
-  EXPECT_EQ(MotionCommands(peer.commands()), 1);
+  FaultMidMove m(UrPeerOptions::Fault::kSlowPacket, /*slow_packet_delay_s=*/0.5,
+                 /*watchdog_s=*/0.1);  // the 100 ms
+  EXPECT_EQ(m.r.status, hw::MotionStatus::kConnectionLost) << m.r.message;
+  EXPECT_NE(m.r.message.find("no state package"), std::string::npos) << m.r.message;
+  EXPECT_TRUE(Eventually([&] { return HasStopCommand(m.peer.commands()); }));
+  EXPECT_TRUE(Eventually([&] { return ReceivedStopProgram(m.peer); }));
+  EXPECT_EQ(MotionCommands(m.peer.commands()), 1);
+  EXPECT_EQ(m.arm.Execute(Move(m.arm.GetState().q, m.q1, 1.0)).status,
+            hw::MotionStatus::kConnectionLost);
+  EXPECT_EQ(MotionCommands(m.peer.commands()), 1);
 }
 
 TEST(UrArmTest, WrongProtocolVersionFailsBeforeAnyProgramIsSent) {
