@@ -9,7 +9,7 @@
 #include <cmath>
 
 #include "geometry/mesh_builders.h"
-#include "geometry/mesh_io.h"
+#include "mesh_io/mesh_io.h"
 #include "physics/world_impl.h"
 
 namespace kittwin::physics {

@@ -59,7 +59,7 @@ std::string WhyFrameShowsNothing(const PosedFrame& frame);
 
 /// A folder that keeps every frame Detect sees, DIR/NNNN_<view>/ (depth.png, camera.json,
 /// detections.txt), and every ICP drawn, DIR/icp_NNNN_<object>_<hole>.png, numbered in the
-/// order they come (from any thread). Throws, as DebugSink and WritePosedFrame do, when a file
+/// order they come (from any thread). Throws, as DebugSink and frame_format::WriteFrameFolder do, when a file
 /// cannot be written.
 class FrameDump {
  public:

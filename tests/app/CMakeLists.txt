@@ -4,7 +4,7 @@ if(TARGET kittwin)
   kittwin_add_test(cmd_validate_test SOURCES cmd_validate_test.cc cli_case.cc DEPS kittwin_common)
   add_dependencies(cmd_validate_test kittwin)
   kittwin_add_test(cmd_bench_test SOURCES cmd_bench_test.cc cli_case.cc
-                   DEPS kittwin_common kittwin_vision LABELS integration)
+                   DEPS kittwin_common kittwin_vision kittwin_frame_format LABELS integration)
   add_dependencies(cmd_bench_test kittwin)
 endif()
 if(TARGET kittwin_serve AND TARGET kittwin_replay AND EXISTS ${PROJECT_SOURCE_DIR}/src/serve/served_twin.cc)

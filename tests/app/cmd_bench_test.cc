@@ -13,7 +13,7 @@
 
 #include "cli_case.h"
 #include "common/pose.h"
-#include "vision/frame_io.h"
+#include "frame_format/frame_folder.h"
 
 namespace kittwin::testing {
 namespace {
@@ -40,11 +40,11 @@ void WriteFrames(const fs::path& dir) {
   f.frame.depth_mm.assign(64 * 48, 0xFFFF);
   f.X_WC = PoseFromXyzRpy(0.6, 0, 0.8, M_PI, 0, 0);  // z axis down
   fs::create_directories(dir / "beyond");
-  vision::WritePosedFrame(f, dir / "beyond");
+  frame_format::WriteFrameFolder(dir / "beyond", f);
   f.frame.depth_mm.assign(64 * 48, 800);
   f.X_WC = PoseFromXyzRpy(0.6, 0, 0.8, 0, 0, 0);  // z axis up
   fs::create_directories(dir / "up");
-  vision::WritePosedFrame(f, dir / "up");
+  frame_format::WriteFrameFolder(dir / "up", f);
 }
 
 TEST(CmdBench, BadCommandLinesExitWithTheirCodeAndMessage) {

@@ -11,6 +11,7 @@
 
 #include "common/file_io.h"
 #include "real/motion_guard.h"
+#include "frame_format/frame_folder.h"
 #include "replay/replay_camera.h"
 #include "serve/served_twin.h"
 
@@ -101,7 +102,7 @@ TEST(CmdHwTest, GripperActivatesAndClosesAndCameraCaptureWritesARenderFrame) {
   EXPECT_EQ(s.Hw("gripper close", "no\\n"), 1);
   const fs::path frame = s.dir / "frame";
   ASSERT_EQ(s.Hw("camera capture --out " + frame.string()), 0) << s.Out();
-  const replay::RecordedFrame f = replay::ReadRecordedFrame(frame);
+  const frame_format::RecordedFrame f = frame_format::ReadFrameFolder(frame);
   EXPECT_EQ(f.frame.K.width, s.scene.camera.K.width);
   ASSERT_TRUE(f.X_WC.has_value());
 }
