@@ -77,8 +77,8 @@ for _ in $(seq 300); do
   sleep 0.1
 done
 scontrol requeue "${array}_0"
-# Slurm delays a requeued job's start (BeginTime): let it start now.
-scontrol update jobid="${array}_0" StartTime=now || true
+# Slurm holds a requeued job back (its BeginTime, about two minutes here) before it starts it
+# again; the wait below covers that.
 echo "bench_slurm_test: requeued ${array}_0"
 for _ in $(seq 900); do
   [ -z "$(squeue -h -o %i)" ] && break
