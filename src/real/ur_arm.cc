@@ -88,10 +88,14 @@ void UrArm::Connect() {
     }
     script.ShutdownWrite();
   }
-  // Running = playing and the heartbeat moves.
+  // Running = our program plays and its heartbeat moves. The program starts its heartbeat at 0,
+  // so where one from before was counting (a program an earlier connection left running, until
+  // the controller has replaced it), the beat must first fall back below where it stood.
   const auto t0 = std::chrono::steady_clock::now();
   RtdeState s = *first;
-  int32_t beat0 = s.output_int[reg::kOutHeartbeat - reg::kFirstOutInt];
+  const int32_t beat0 = s.output_int[reg::kOutHeartbeat - reg::kFirstOutInt];
+  bool restarted = beat0 <= 0;
+  int32_t last_beat = beat0;
   bool beat_moved = false;
   while (SecondsSince(t0) < config_.script_start_timeout_s) {
     auto next = rtde_->WaitForNext(s.sequence);
@@ -103,7 +107,12 @@ void UrArm::Connect() {
     }
     s = *next;
     const int32_t beat = s.output_int[reg::kOutHeartbeat - reg::kFirstOutInt];
-    if (beat != beat0 && s.runtime_state == kRuntimePlaying) {
+    if (!restarted) {
+      restarted = beat < beat0;
+      last_beat = beat;
+      continue;
+    }
+    if (beat != last_beat && s.runtime_state == kRuntimePlaying) {
       beat_moved = true;
       break;
     }

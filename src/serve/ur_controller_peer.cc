@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <optional>
+#include <thread>
 
 #include "real/motion_guard.h"
 #include "real/rtde_protocol.h"
@@ -131,6 +132,14 @@ void UrControllerPeer::ScriptLoop() {
       const long n = c.Receive(buf, sizeof(buf), 0.02);
       if (n == 0 || n == -2) break;
       if (n > 0) program.append(buf, static_cast<size_t>(n));
+    }
+    bool replacing = false;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      replacing = program_running_;
+    }
+    if (replacing && options_.program_replace_delay_s > 0) {
+      std::this_thread::sleep_for(std::chrono::duration<double>(options_.program_replace_delay_s));
     }
     std::lock_guard<std::mutex> lock(mutex_);
     programs_.push_back(program);

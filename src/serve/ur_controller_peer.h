@@ -59,6 +59,9 @@ struct UrPeerOptions {
   int32_t robot_mode = 7;
   int32_t safety_mode = 1;
   bool run_programs = true;  // false: programs arrive but never start
+  // The controller takes this long to replace a running program with one that arrived (the
+  // program before goes on beating meanwhile), as a busy controller may.
+  double program_replace_delay_s = 0.0;
   Fault fault = Fault::kNone;
   int fault_after_setpoints = 20;  // streamed setpoints before the fault strikes
   double slow_packet_delay_s = 0.4;

@@ -146,6 +146,27 @@ TEST(UrArmTest, ExecutesATrajectoryAsStreamedServojSetpoints) {
   EXPECT_EQ(MotionCommands(peer.commands()), 2);
 }
 
+// A connection that finds kittwin_control still beating from an earlier one (which left it
+// running) must wait for its own upload to start before it moves: the controller below takes
+// 0.3 s to replace the old program, and the old one's heartbeat goes on meanwhile.
+TEST(UrArmTest, ConnectWaitsForItsOwnProgramWhereAnEarlierOneStillBeats) {
+  UrPeerOptions o;
+  o.q0 = Home();
+  o.program_replace_delay_s = 0.3;
+  UrControllerPeer peer(o);
+  {
+    UrArm earlier(ConfigFor(peer));
+    earlier.Connect();
+  }
+  UrArm arm(ConfigFor(peer));
+  arm.Connect();
+  robot::JointVector q1 = Home();
+  q1[0] += 0.2;
+  const hw::MotionResult r = arm.Execute(Move(Home(), q1, 0.8));
+  ASSERT_EQ(r.status, hw::MotionStatus::kDone) << r.message;
+  EXPECT_LT((peer.q() - q1).cwiseAbs().maxCoeff(), 0.005);
+}
+
 TEST(UrArmTest, TimeScaleStretchesTheStream) {
   UrPeerOptions o;
   o.q0 = Home();

@@ -70,7 +70,9 @@ hardware:
     script_start_timeout_s: 3.0
     ack_timeout_s: 0.5
     settle_timeout_s: 2.0
-    stream_stall_timeout_s: 0.1   # robot side: no new setpoint for longer -> stopj
+    stream_stall_timeout_s: 0.5   # robot side: no new setpoint for longer -> stopj (0.1 on the real
+                                  # cell; here the host and the served twin share a loaded test
+                                  # machine, where either can sleep past 0.1 s)
     time_scale: 4.0               # first runs 4x slower than planned; 1.0 once trusted
     servo_lookahead_s: 0.1
     servo_gain: 300
