@@ -65,7 +65,7 @@ class SeededSimplifier : public og::PathSimplifier {
   }
 };
 
-// Counts every check; locked because PRM checks from a helper thread.
+// Counts every check; locked because PRM checks from a second thread.
 class Checker : public ob::StateValidityChecker {
  public:
   Checker(const ob::SpaceInformationPtr& si, CollisionScene* scene)
