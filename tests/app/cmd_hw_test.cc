@@ -7,13 +7,13 @@
 #include <unistd.h>
 
 #include <fstream>
-#include <regex>
 
 #include "common/file_io.h"
 #include "real/motion_guard.h"
 #include "frame_format/frame_folder.h"
 #include "replay/replay_camera.h"
 #include "serve/served_twin.h"
+#include "../serve/served_cell_file.h"
 
 namespace kittwin::app {
 namespace {
@@ -28,23 +28,7 @@ struct Served {
   Served() {
     fs::remove_all(dir);
     fs::create_directories(dir);
-    std::string y = ReadTextFile("tests/real/peers/rehearsal_cell.yaml");
-    auto set = [&y](const std::string& re, const std::string& to) {
-      y = std::regex_replace(y, std::regex(re), to);
-    };
-    set("\\.\\./\\.\\./\\.\\./assets", std::string(KITTWIN_SOURCE_DIR) + "/assets");
-    set("192\\.168\\.1\\.1[01]", "127.0.0.1");
-    set("rtde_port: 30004", "rtde_port: " + std::to_string(twin.rtde_port()));
-    set("script_port: 30002", "script_port: " + std::to_string(twin.script_port()));
-    set("port: 502", "port: " + std::to_string(twin.modbus_port()));
-    set("device: any", "device: \"tcp:127.0.0.1:" + std::to_string(twin.camera_port()) + "\"");
-    set("time_scale: 4.0", "time_scale: 1.0");
-    set("watchdog_s: 0.1 ", "watchdog_s: 0.5 ");
-    set("settle_timeout_s: 2.0", "settle_timeout_s: 30");
-    set("response_timeout_s: 0.5", "response_timeout_s: 2.0");
-    set("frame_timeout_s: 2.0", "frame_timeout_s: 30");
-    cell = dir / "cell.yaml";
-    std::ofstream(cell) << y;
+    cell = serve::ServedCellFile(twin, dir, /*raised_caps=*/false);
   }
   int Hw(const std::string& args, const std::string& stdin_text = "") {
     const std::string cmd = "printf '" + stdin_text + "' | " KITTWIN_BINARY_DIR "/kittwin hw " +

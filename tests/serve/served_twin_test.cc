@@ -12,7 +12,6 @@
 #include <unistd.h>
 
 #include <fstream>
-#include <regex>
 
 #include "bench/results_log.h"
 #include "bench/runner.h"
@@ -20,6 +19,7 @@
 #include "bench/sim_runner.h"
 #include "common/file_io.h"
 #include "real/net_camera.h"
+#include "served_cell_file.h"
 
 namespace kittwin::serve {
 namespace {
@@ -35,28 +35,8 @@ fs::path TempDir(const std::string& name) {
   return d;
 }
 
-// The rehearsal cell pointing at `twin`, at time scale 1.
 fs::path CellFileFor(const ServedTwin& twin, const fs::path& dir) {
-  std::string y = ReadTextFile(kCell);
-  auto set = [&y](const std::string& re, const std::string& to) {
-    y = std::regex_replace(y, std::regex(re), to);
-  };
-  set("\\.\\./\\.\\./\\.\\./assets", std::string(KITTWIN_SOURCE_DIR) + "/assets");
-  set("192\\.168\\.1\\.1[01]", "127.0.0.1");
-  set("rtde_port: 30004", "rtde_port: " + std::to_string(twin.rtde_port()));
-  set("script_port: 30002", "script_port: " + std::to_string(twin.script_port()));
-  set("port: 502", "port: " + std::to_string(twin.modbus_port()));
-  set("device: any", "device: \"tcp:127.0.0.1:" + std::to_string(twin.camera_port()) + "\"");
-  set("time_scale: 4.0", "time_scale: 1.0");
-  set("watchdog_s: 0.1 ", "watchdog_s: 0.5 ");
-  set("settle_timeout_s: 2.0", "settle_timeout_s: 30");
-  set("response_timeout_s: 0.5", "response_timeout_s: 2.0");
-  set("frame_timeout_s: 2.0", "frame_timeout_s: 30");
-  set("max_joint_speed_rad_s: 0.5 ", "max_joint_speed_rad_s: 1.0 ");
-  set("max_tcp_speed_m_s: 0.25", "max_tcp_speed_m_s: 1.0");
-  const fs::path p = dir / "cell.yaml";
-  std::ofstream(p) << y;
-  return p;
+  return ServedCellFile(twin, dir, /*raised_caps=*/true);
 }
 
 TEST(ServedTwinTest, ServesFramesOfTheSimulatedCamera) {
