@@ -267,6 +267,26 @@ void UrControllerPeer::Serve(real::TcpSocket& c) {
     const auto bytes = rtde::Encode(type, w.bytes());
     c.SendAll(bytes.data(), bytes.size());
   };
+  // A setup request's answer: each name's type, or the word `refusal` gives it ("NOT_FOUND",
+  // "IN_USE"); where none is refused and there is one, `accepted` and the names become `chosen`.
+  auto answer_setup = [&](PackageType type, const std::vector<std::string>& names, uint8_t accepted,
+                          std::vector<std::string>& chosen, auto refusal) {
+    std::vector<std::string> types;
+    bool ok = !names.empty();
+    for (const auto& name : names) {
+      const char* refused = refusal(name);
+      ok = ok && !refused;
+      types.push_back(refused ? std::string(refused) : std::string(rtde::ToString(*TypeOf(name))));
+    }
+    if (ok) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      chosen = names;
+    }
+    rtde::Writer w;
+    w.U8(ok ? accepted : 0);
+    w.Raw(rtde::JoinNames(types));
+    reply(type, w);
+  };
   while (!stop_) {
     double wait = 0.01;
     if (streaming) {
@@ -297,54 +317,24 @@ void UrControllerPeer::Serve(real::TcpSocket& c) {
             w.U32(106331);
             reply(p->type, w);
             break;
-          case PackageType::kSetupOutputs: {
+          case PackageType::kSetupOutputs:
             r.F64();  // frequency
-            const auto names = rtde::SplitNames(r.Rest());
-            std::vector<std::string> types;
-            bool ok = !names.empty();
-            for (const auto& name : names) {
-              auto t = TypeOf(name);
-              if (!t || Contains(options_.unknown_outputs, name) || name.rfind("input_", 0) == 0) {
-                types.push_back("NOT_FOUND");
-                ok = false;
-              } else {
-                types.push_back(rtde::ToString(*t));
-              }
-            }
-            if (ok) {
-              std::lock_guard<std::mutex> lock(mutex_);
-              output_names_ = names;
-            }
-            w.U8(ok ? 1 : 0);
-            w.Raw(rtde::JoinNames(types));
-            reply(p->type, w);
+            answer_setup(p->type, rtde::SplitNames(r.Rest()), 1, output_names_,
+                         [&](const std::string& name) -> const char* {
+                           const bool known = TypeOf(name) &&
+                                              !Contains(options_.unknown_outputs, name) &&
+                                              name.rfind("input_", 0) != 0;
+                           return known ? nullptr : "NOT_FOUND";
+                         });
             break;
-          }
-          case PackageType::kSetupInputs: {
-            const auto names = rtde::SplitNames(r.Rest());
-            std::vector<std::string> types;
-            bool ok = !names.empty();
-            for (const auto& name : names) {
-              auto t = TypeOf(name);
-              if (Contains(options_.inputs_in_use, name)) {
-                types.push_back("IN_USE");
-                ok = false;
-              } else if (!t || name.rfind("input_", 0) != 0) {
-                types.push_back("NOT_FOUND");
-                ok = false;
-              } else {
-                types.push_back(rtde::ToString(*t));
-              }
-            }
-            if (ok) {
-              std::lock_guard<std::mutex> lock(mutex_);
-              input_names_ = names;
-            }
-            w.U8(ok ? 2 : 0);
-            w.Raw(rtde::JoinNames(types));
-            reply(p->type, w);
+          case PackageType::kSetupInputs:
+            answer_setup(p->type, rtde::SplitNames(r.Rest()), 2, input_names_,
+                         [&](const std::string& name) -> const char* {
+                           if (Contains(options_.inputs_in_use, name)) return "IN_USE";
+                           const bool known = TypeOf(name) && name.rfind("input_", 0) == 0;
+                           return known ? nullptr : "NOT_FOUND";
+                         });
             break;
-          }
           case PackageType::kStart:
             w.U8(output_names_.empty() ? 0 : 1);
             reply(p->type, w);
