@@ -43,47 +43,51 @@ const std::vector<FailureCause>& AllFailureCauses() {
   return all;
 }
 
-nlohmann::json ToJson(const AttemptRecord& a) {
-  nlohmann::json j;
-  j["type"] = "attempt";
-  j["iteration"] = a.iteration;
-  j["order"] = a.order;
-  j["part"] = a.part;
-  j["part_name"] = a.part_name;
-  j["hole"] = a.hole;
-  j["match_correct"] = a.match_correct;
-  j["planner"] = a.planner;
-  j["replans"] = a.replans;
-  j["grasps"] = a.grasps;
-  j["slip_measured_m"] = a.slip_measured_m;
-  j["slip_true_m"] = a.slip_true_m;
-  j["position_error_m"] = a.position_error_m;
-  j["angle_error_rad"] = a.angle_error_rad;
-  j["fully_inside"] = a.fully_inside;
-  j["success"] = a.success();
-  j["cause"] = ToString(a.cause);
-  j["note"] = a.note;
-  j["sim_s"] = a.sim_s;
-  j["wall_s"] = a.wall_s;
-  return j;
-}
-
-nlohmann::json ToJson(const IterationRecord& r) {
-  nlohmann::json j;
-  j["type"] = "iteration";
-  j["iteration"] = r.iteration;
-  j["broken"] = r.broken;
-  j["error"] = r.error;
-  j["attempts"] = r.attempts;
-  j["sim_s"] = r.sim_s;
-  j["wall_s"] = r.wall_s;
-  j["timing_s"] = r.timing_s;
-  j["pictures"] = r.pictures;
-  j["disturbed"] = r.disturbed;
-  return j;
-}
-
 namespace {
+
+// The fields of an attempt's JSON object, one list for writing and reading (the object also has
+// "type" and the derived "success"). Record is AttemptRecord or const AttemptRecord.
+template <typename Record, typename Field>
+void AttemptFields(Record& a, Field&& field) {
+  field("iteration", a.iteration);
+  field("order", a.order);
+  field("part", a.part);
+  field("part_name", a.part_name);
+  field("hole", a.hole);
+  field("match_correct", a.match_correct);
+  field("planner", a.planner);
+  field("replans", a.replans);
+  field("grasps", a.grasps);
+  field("slip_measured_m", a.slip_measured_m);
+  field("slip_true_m", a.slip_true_m);
+  field("position_error_m", a.position_error_m);
+  field("angle_error_rad", a.angle_error_rad);
+  field("fully_inside", a.fully_inside);
+  field("cause", a.cause);
+  field("note", a.note);
+  field("sim_s", a.sim_s);
+  field("wall_s", a.wall_s);
+}
+
+// The fields of an iteration's JSON object but "type" and the optional "disturbed".
+template <typename Record, typename Field>
+void IterationFields(Record& r, Field&& field) {
+  field("iteration", r.iteration);
+  field("broken", r.broken);
+  field("error", r.error);
+  field("attempts", r.attempts);
+  field("sim_s", r.sim_s);
+  field("wall_s", r.wall_s);
+  field("timing_s", r.timing_s);
+  field("pictures", r.pictures);
+}
+
+template <typename T>
+void Put(nlohmann::json& j, const char* key, const T& value) {
+  j[key] = value;
+}
+void Put(nlohmann::json& j, const char* key, FailureCause cause) { j[key] = ToString(cause); }
+
 template <typename T>
 T Get(const nlohmann::json& j, const char* key, const std::string& where) {
   auto it = j.find(key);
@@ -94,47 +98,50 @@ T Get(const nlohmann::json& j, const char* key, const std::string& where) {
     throw InputError(where + ": key '" + key + "' has the wrong type: " + it->dump());
   }
 }
+
+template <typename T>
+void Take(const nlohmann::json& j, const char* key, const std::string& where, T& value) {
+  value = Get<T>(j, key, where);
+}
+void Take(const nlohmann::json& j, const char* key, const std::string& where, FailureCause& c) {
+  const std::string name = Get<std::string>(j, key, where);
+  const auto parsed = ParseFailureCause(name);
+  if (!parsed) {
+    throw InputError(where + ": key '" + key + "' has unknown value '" + name + "'");
+  }
+  c = *parsed;
+}
+
 }  // namespace
+
+nlohmann::json ToJson(const AttemptRecord& a) {
+  nlohmann::json j;
+  j["type"] = "attempt";
+  AttemptFields(a, [&j](const char* key, const auto& value) { Put(j, key, value); });
+  j["success"] = a.success();
+  return j;
+}
+
+nlohmann::json ToJson(const IterationRecord& r) {
+  nlohmann::json j;
+  j["type"] = "iteration";
+  IterationFields(r, [&j](const char* key, const auto& value) { Put(j, key, value); });
+  j["disturbed"] = r.disturbed;
+  return j;
+}
 
 AttemptRecord AttemptFromJson(const nlohmann::json& j, const std::string& where) {
   if (!j.is_object()) throw InputError(where + ": not a JSON object");
   AttemptRecord a;
-  a.iteration = Get<int>(j, "iteration", where);
-  a.order = Get<int>(j, "order", where);
-  a.part = Get<int>(j, "part", where);
-  a.part_name = Get<std::string>(j, "part_name", where);
-  a.hole = Get<int>(j, "hole", where);
-  a.match_correct = Get<bool>(j, "match_correct", where);
-  a.planner = Get<std::string>(j, "planner", where);
-  a.replans = Get<int>(j, "replans", where);
-  a.grasps = Get<int>(j, "grasps", where);
-  a.slip_measured_m = Get<std::vector<double>>(j, "slip_measured_m", where);
-  a.slip_true_m = Get<std::vector<double>>(j, "slip_true_m", where);
-  a.position_error_m = Get<double>(j, "position_error_m", where);
-  a.angle_error_rad = Get<double>(j, "angle_error_rad", where);
-  a.fully_inside = Get<bool>(j, "fully_inside", where);
-  const std::string cause = Get<std::string>(j, "cause", where);
-  auto c = ParseFailureCause(cause);
-  if (!c) throw InputError(where + ": key 'cause' has unknown value '" + cause + "'");
-  a.cause = *c;
-  a.note = Get<std::string>(j, "note", where);
-  a.sim_s = Get<double>(j, "sim_s", where);
-  a.wall_s = Get<double>(j, "wall_s", where);
+  AttemptFields(a, [&](const char* key, auto& value) { Take(j, key, where, value); });
   return a;
 }
 
 IterationRecord IterationFromJson(const nlohmann::json& j, const std::string& where) {
   if (!j.is_object()) throw InputError(where + ": not a JSON object");
   IterationRecord r;
-  r.iteration = Get<int>(j, "iteration", where);
-  r.broken = Get<bool>(j, "broken", where);
-  r.error = Get<std::string>(j, "error", where);
-  r.attempts = Get<int>(j, "attempts", where);
-  r.sim_s = Get<double>(j, "sim_s", where);
-  r.wall_s = Get<double>(j, "wall_s", where);
-  r.timing_s = Get<std::map<std::string, double>>(j, "timing_s", where);
-  r.pictures = Get<std::vector<std::string>>(j, "pictures", where);
-  if (j.contains("disturbed")) r.disturbed = Get<std::vector<std::string>>(j, "disturbed", where);
+  IterationFields(r, [&](const char* key, auto& value) { Take(j, key, where, value); });
+  if (j.contains("disturbed")) Take(j, "disturbed", where, r.disturbed);  // older logs: none
   return r;
 }
 
