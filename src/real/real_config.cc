@@ -3,7 +3,9 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <functional>
 #include <sstream>
+#include <utility>
 
 #include "common/error.h"
 
@@ -76,13 +78,30 @@ std::vector<double> Numbers(const ParamSet& p, const std::string& key, size_t n,
 
 Eigen::Vector3d Vec3(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
 
+// A joint angle's bounds as a key may give them, rad (a turn either way, and a little more).
+constexpr double kJointLo = -2 * M_PI - 1e-3, kJointHi = 2 * M_PI + 1e-3;
+
+// Two keys of `n` Numbers in [lo, hi] each (absent: the fallbacks), every component of the first
+// below the second's. InputError "keys 'MIN'/'MAX': <below(i)>" for the first component i not.
+std::pair<std::vector<double>, std::vector<double>> Bounds(
+    const ParamSet& p, const std::string& min_key, const std::string& max_key, size_t n, double lo,
+    double hi, const std::vector<double>& min_fallback, const std::vector<double>& max_fallback,
+    const std::function<std::string(int)>& below) {
+  auto b = std::make_pair(Numbers(p, min_key, n, lo, hi, min_fallback),
+                          Numbers(p, max_key, n, lo, hi, max_fallback));
+  for (size_t i = 0; i < n; ++i) {
+    if (!(b.first[i] < b.second[i])) {
+      throw InputError(Ctx(p) + ": keys '" + min_key + "'/'" + max_key +
+                       "': " + below(static_cast<int>(i)));
+    }
+  }
+  return b;
+}
+
 // start_joints: six joints within the limits whose flange lies in the workspace box.
 std::optional<robot::JointVector> StartJoints(const ParamSet& p, const MotionLimits& limits) {
-  if (!p.Has("start_joints")) {
-    Text(p, "start_joints", "");
-    return std::nullopt;
-  }
-  const auto v = Numbers(p, "start_joints", 6, -2 * M_PI - 1e-3, 2 * M_PI + 1e-3, {});
+  const auto v = Numbers(p, "start_joints", 6, kJointLo, kJointHi, {});
+  if (v.empty()) return std::nullopt;  // absent (a value given has six numbers)
   const robot::JointVector q = Eigen::Map<const robot::JointVector>(v.data());
   const std::string value = p.values().at("start_joints");
   if (auto why = CheckSetpoints({q}, 0.008, limits)) {
@@ -158,28 +177,19 @@ RealCellConfig ParseRealCellConfig(const ParamSet& p) {
   a.limits.max_joint_speed_rad_s = p.Double("arm.max_joint_speed_rad_s", 1.0, 0.01, 3.15);
   a.limits.max_tcp_speed_m_s = p.Double("arm.max_tcp_speed_m_s", 0.5, 0.01, 2.0);
   const MotionLimits defaults;
-  const auto q_min = Numbers(p, "arm.joint_min_rad", 6, -2 * M_PI - 1e-3, 2 * M_PI + 1e-3,
-                             {defaults.q_min_rad.data(), defaults.q_min_rad.data() + 6});
-  const auto q_max = Numbers(p, "arm.joint_max_rad", 6, -2 * M_PI - 1e-3, 2 * M_PI + 1e-3,
-                             {defaults.q_max_rad.data(), defaults.q_max_rad.data() + 6});
-  for (int j = 0; j < 6; ++j) {
-    a.limits.q_min_rad[j] = q_min[j];
-    a.limits.q_max_rad[j] = q_max[j];
-    if (!(q_min[j] < q_max[j])) {
-      throw InputError(Ctx(p) + ": keys 'arm.joint_min_rad'/'arm.joint_max_rad': joint " +
-                       std::to_string(j + 1) + " has min >= max");
-    }
-  }
+  const auto q = Bounds(p, "arm.joint_min_rad", "arm.joint_max_rad", 6, kJointLo, kJointHi,
+                        {defaults.q_min_rad.data(), defaults.q_min_rad.data() + 6},
+                        {defaults.q_max_rad.data(), defaults.q_max_rad.data() + 6},
+                        [](int j) { return "joint " + std::to_string(j + 1) + " has min >= max"; });
+  a.limits.q_min_rad = Eigen::Map<const robot::JointVector>(q.first.data());
+  a.limits.q_max_rad = Eigen::Map<const robot::JointVector>(q.second.data());
   Require(p, "workspace.min_m", "the workspace box corner \"x,y,z\" in the robot base frame, m");
   Require(p, "workspace.max_m", "the workspace box corner \"x,y,z\" in the robot base frame, m");
-  a.limits.workspace_min_m = Vec3(Numbers(p, "workspace.min_m", 3, -2.0, 2.0, {}));
-  a.limits.workspace_max_m = Vec3(Numbers(p, "workspace.max_m", 3, -2.0, 2.0, {}));
-  for (int i = 0; i < 3; ++i) {
-    if (!(a.limits.workspace_min_m[i] < a.limits.workspace_max_m[i])) {
-      throw InputError(Ctx(p) + ": keys 'workspace.min_m'/'workspace.max_m': min " + "xyz"[i] +
-                       std::string(" is not below max"));
-    }
-  }
+  const auto box = Bounds(p, "workspace.min_m", "workspace.max_m", 3, -2.0, 2.0, {}, {}, [](int i) {
+    return "min " + std::string(1, "xyz"[i]) + " is not below max";
+  });
+  a.limits.workspace_min_m = Vec3(box.first);
+  a.limits.workspace_max_m = Vec3(box.second);
 
   RobotiqConfig& g = c.gripper;
   g.host = Host(p, "gripper.host");
