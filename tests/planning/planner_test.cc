@@ -29,9 +29,36 @@ void AddWall(CollisionScene* scene, double height_m = 0.75) {
   scene->AddObstacle(wall);
 }
 
-TEST(PlannerTest, StatusValues) {
+// The test cell and its scene, and two queries' ends: a, b are the tool down 0.3 m over the
+// table at (0.65, -0.3) and (0.65, 0.3), either side of AddWall's wall.
+class PlannerTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto qa =
+        cell.kin.InverseNearest(cell.Flange(cell.ToolDown(0.65, -0.3, 0.3, 0)), cell.home);
+    const auto qb =
+        cell.kin.InverseNearest(cell.Flange(cell.ToolDown(0.65, 0.3, 0.3, 0)), cell.home);
+    ASSERT_TRUE(qa && qb);
+    a = *qa;
+    b = *qb;
+  }
+  // A plan from a to b by a planner with parameters p.
+  PlanResult PlanAB(const PlannerParams& p, uint64_t seed) {
+    Planner planner(scene.get(), p);
+    return planner.Plan(a, b, seed);
+  }
+  static PlannerParams Named(const char* planner) {
+    PlannerParams p;
+    p.planner = planner;
+    return p;
+  }
+
   TestCell cell;
-  auto scene = cell.MakeScene();
+  std::unique_ptr<CollisionScene> scene = cell.MakeScene();
+  JointVector a, b;
+};
+
+TEST_F(PlannerTest, StatusValues) {
   Planner planner(scene.get());
   JointVector bad = cell.home;
   bad[1] = 0.4;  // arm in the table
@@ -51,9 +78,7 @@ TEST(PlannerTest, StatusValues) {
   EXPECT_STREQ(ToString(PlanStatus::kNoPath), "no_path");
 }
 
-TEST(PlannerTest, UnknownPlannerIsAnInputError) {
-  TestCell cell;
-  auto scene = cell.MakeScene();
+TEST_F(PlannerTest, UnknownPlannerIsAnInputError) {
   PlannerParams p;
   p.planner = "Teleport";
   EXPECT_THROW(Planner(scene.get(), p), InputError);
@@ -71,23 +96,15 @@ TEST(PlannerTest, UnknownPlannerIsAnInputError) {
   ok.RejectUnknown();
 }
 
-TEST(PlannerTest, PathAroundAWallIsDenselyFree) {
-  TestCell cell;
-  auto scene = cell.MakeScene();
+TEST_F(PlannerTest, PathAroundAWallIsDenselyFree) {
   AddWall(scene.get());
-  const auto a = cell.kin.InverseNearest(cell.Flange(cell.ToolDown(0.65, -0.3, 0.3, 0)), cell.home);
-  const auto b = cell.kin.InverseNearest(cell.Flange(cell.ToolDown(0.65, 0.3, 0.3, 0)), cell.home);
-  ASSERT_TRUE(a && b);
-  ASSERT_FALSE(scene->IsSegmentValid(*a, *b));
+  ASSERT_FALSE(scene->IsSegmentValid(a, b));
   // (RRT, a single tree, is slow on this one: it gets a lower wall below.)
   for (const char* name : {"RRTConnect", "KPIECE1", "BKPIECE1", "LBKPIECE1", "SBL", "EST"}) {
-    PlannerParams p;
-    p.planner = name;
-    Planner planner(scene.get(), p);
-    const PlanResult r = planner.Plan(*a, *b, 42);
+    const PlanResult r = PlanAB(Named(name), 42);
     ASSERT_EQ(r.status, PlanStatus::kSolved) << name << ": " << r.message;
-    EXPECT_EQ(r.path.front(), *a);
-    EXPECT_LT((r.path.back() - *b).norm(), 1e-9);
+    EXPECT_EQ(r.path.front(), a);
+    EXPECT_LT((r.path.back() - b).norm(), 1e-9);
     EXPECT_TRUE(scene->IsPathValid(r.path, CollisionScene::kDenseStepRad)) << name;
     EXPECT_GT(r.checks, 0);
     EXPECT_GE(r.attempts, 1);
@@ -95,40 +112,27 @@ TEST(PlannerTest, PathAroundAWallIsDenselyFree) {
   }
 }
 
-TEST(PlannerTest, RrtAndPrmOverALowerWall) {
-  TestCell cell;
-  auto scene = cell.MakeScene();
+TEST_F(PlannerTest, RrtAndPrmOverALowerWall) {
   AddWall(scene.get(), 0.4);
-  const auto a = cell.kin.InverseNearest(cell.Flange(cell.ToolDown(0.65, -0.3, 0.3, 0)), cell.home);
-  const auto b = cell.kin.InverseNearest(cell.Flange(cell.ToolDown(0.65, 0.3, 0.3, 0)), cell.home);
-  ASSERT_TRUE(a && b);
-  ASSERT_FALSE(scene->IsSegmentValid(*a, *b));
+  ASSERT_FALSE(scene->IsSegmentValid(a, b));
   for (const char* name : {"RRT", "PRM"}) {
-    PlannerParams p;
-    p.planner = name;
-    Planner planner(scene.get(), p);
-    const PlanResult r = planner.Plan(*a, *b, 5);
+    const PlanResult r = PlanAB(Named(name), 5);
     ASSERT_EQ(r.status, PlanStatus::kSolved) << name << ": " << r.message;
     EXPECT_TRUE(scene->IsPathValid(r.path, CollisionScene::kDenseStepRad)) << name;
   }
 }
 
-TEST(PlannerTest, SameSeedSamePathBitForBit) {
-  TestCell cell;
-  auto scene = cell.MakeScene();
+TEST_F(PlannerTest, SameSeedSamePathBitForBit) {
   AddWall(scene.get());
-  const auto a = cell.kin.InverseNearest(cell.Flange(cell.ToolDown(0.65, -0.3, 0.3, 0)), cell.home);
-  const auto b = cell.kin.InverseNearest(cell.Flange(cell.ToolDown(0.65, 0.3, 0.3, 0)), cell.home);
-  ASSERT_TRUE(a && b);
   Planner planner(scene.get());
-  const PlanResult r1 = planner.Plan(*a, *b, 7);
-  const PlanResult other = planner.Plan(*a, *b, 8);  // an unrelated query in between
-  const PlanResult r2 = planner.Plan(*a, *b, 7);
+  const PlanResult r1 = planner.Plan(a, b, 7);
+  const PlanResult other = planner.Plan(a, b, 8);  // an unrelated query in between
+  const PlanResult r2 = planner.Plan(a, b, 7);
   // A fresh scene and planner give the same too.
   auto scene2 = cell.MakeScene();
   AddWall(scene2.get());
   Planner planner2(scene2.get());
-  const PlanResult r3 = planner2.Plan(*a, *b, 7);
+  const PlanResult r3 = planner2.Plan(a, b, 7);
   ASSERT_EQ(r1.status, PlanStatus::kSolved);
   ASSERT_EQ(other.status, PlanStatus::kSolved);
   for (const PlanResult* r : {&r2, &r3}) {
@@ -139,18 +143,13 @@ TEST(PlannerTest, SameSeedSamePathBitForBit) {
   }
 }
 
-TEST(PlannerTest, ExhaustedBudgetIsNoPathAndReportsRetries) {
-  TestCell cell;
-  auto scene = cell.MakeScene();
+TEST_F(PlannerTest, ExhaustedBudgetIsNoPathAndReportsRetries) {
   AddWall(scene.get());
-  const auto a = cell.kin.InverseNearest(cell.Flange(cell.ToolDown(0.65, -0.3, 0.3, 0)), cell.home);
-  const auto b = cell.kin.InverseNearest(cell.Flange(cell.ToolDown(0.65, 0.3, 0.3, 0)), cell.home);
   PlannerParams p;
   p.max_checks = 2000;
   p.bounds_window_rad = 0.1;  // the search box is too small to get over the wall
   p.retries = 2;
-  Planner planner(scene.get(), p);
-  const PlanResult r = planner.Plan(*a, *b, 3);
+  const PlanResult r = PlanAB(p, 3);
   EXPECT_EQ(r.status, PlanStatus::kNoPath);
   EXPECT_EQ(r.attempts, 3);
   EXPECT_EQ(r.retries, 2);
@@ -158,25 +157,18 @@ TEST(PlannerTest, ExhaustedBudgetIsNoPathAndReportsRetries) {
   EXPECT_FALSE(r.message.empty());
 }
 
-TEST(PlannerTest, AbsurdlyLongPathsAreRejected) {
-  TestCell cell;
-  auto scene = cell.MakeScene();
+TEST_F(PlannerTest, AbsurdlyLongPathsAreRejected) {
   AddWall(scene.get());
-  const auto a = cell.kin.InverseNearest(cell.Flange(cell.ToolDown(0.65, -0.3, 0.3, 0)), cell.home);
-  const auto b = cell.kin.InverseNearest(cell.Flange(cell.ToolDown(0.65, 0.3, 0.3, 0)), cell.home);
   PlannerParams p;
   p.max_path_length_factor = 1e-6;  // every detour is "absurd": 1 rad allowance only
   p.retries = 2;
-  Planner planner(scene.get(), p);
-  const PlanResult r = planner.Plan(*a, *b, 3);
+  const PlanResult r = PlanAB(p, 3);
   EXPECT_EQ(r.status, PlanStatus::kNoPath);
   EXPECT_EQ(r.rejected_long, 3);
   EXPECT_EQ(r.retries, 2);
 }
 
-TEST(PlannerTest, BenchmarkQueriesSucceedAtLeast995Permille) {
-  TestCell cell;
-  auto scene = cell.MakeScene();
+TEST_F(PlannerTest, BenchmarkQueriesSucceedAtLeast995Permille) {
   Planner planner(scene.get());
   Rng rng(20260101);
   int n = 0, ok = 0, skipped = 0;
