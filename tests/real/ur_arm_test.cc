@@ -1,14 +1,17 @@
 // UrArm against the UR controller peer: handshake, program upload, streamed motion, the checks
 // before motion, and the scripted faults (protective stop, dropped connection, late package,
 // wrong protocol version). Every fault test asserts the status and that no motion is resent.
+#include "real/ur_arm.h"
+
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <functional>
 #include <thread>
 
 #include "common/error.h"
 #include "real/motion_guard.h"
-#include "real/ur_arm.h"
 #include "serve/ur_controller_peer.h"
 
 namespace kittwin::real {
@@ -17,6 +20,10 @@ namespace {
 using serve::PeerCommand;
 using serve::UrControllerPeer;
 using serve::UrPeerOptions;
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+using ::testing::Not;
+using ::testing::ThrowsMessage;
 
 robot::JointVector Home() {
   robot::JointVector q;
@@ -34,6 +41,36 @@ UrArmConfig ConfigFor(const UrControllerPeer& peer) {
   c.limits.max_tcp_speed_m_s = 1.5;
   return c;
 }
+
+// Home() with the base turned by base_rad and the last wrist joint by wrist3_rad.
+robot::JointVector HomeTurned(double base_rad, double wrist3_rad = 0) {
+  robot::JointVector q = Home();
+  q[0] += base_rad;
+  q[5] += wrist3_rad;
+  return q;
+}
+
+UrPeerOptions AtHome() {
+  UrPeerOptions o;
+  o.q0 = Home();
+  return o;
+}
+
+// A peer with options `o` and a UrArm connected to it, with ConfigFor's config as `adjust` leaves
+// it.
+struct Connected {
+  explicit Connected(const UrPeerOptions& o = AtHome(),
+                     const std::function<void(UrArmConfig&)>& adjust = nullptr)
+      : peer(o), arm(Adjusted(ConfigFor(peer), adjust)) {
+    arm.Connect();
+  }
+  static UrArmConfig Adjusted(UrArmConfig c, const std::function<void(UrArmConfig&)>& adjust) {
+    if (adjust) adjust(c);
+    return c;
+  }
+  UrControllerPeer peer;
+  UrArm arm;
+};
 
 robot::JointTrajectory Move(const robot::JointVector& q0, const robot::JointVector& q1,
                             double duration_s) {
@@ -80,8 +117,7 @@ bool ReceivedStopProgram(const UrControllerPeer& peer) {
 // options and the arm's config can be adjusted before the move.
 struct FaultMidMove {
   static UrPeerOptions Options(UrPeerOptions::Fault fault, double slow_packet_delay_s) {
-    UrPeerOptions o;
-    o.q0 = Home();
+    UrPeerOptions o = AtHome();
     o.fault = fault;
     o.fault_after_setpoints = 20;
     if (slow_packet_delay_s > 0) o.slow_packet_delay_s = slow_packet_delay_s;
@@ -95,21 +131,17 @@ struct FaultMidMove {
   FaultMidMove(UrPeerOptions::Fault fault, double slow_packet_delay_s = 0, double watchdog_s = 0)
       : peer(Options(fault, slow_packet_delay_s)), arm(Config(peer, watchdog_s)) {
     arm.Connect();
-    q1[0] += 0.5;
     r = arm.Execute(Move(Home(), q1, 1.0));
   }
   UrControllerPeer peer;
   UrArm arm;
-  robot::JointVector q1 = Home();
+  robot::JointVector q1 = HomeTurned(0.5);
   hw::MotionResult r;
 };
 
 TEST(UrArmTest, ConnectsUploadsTheControlProgramAndReportsState) {
-  UrPeerOptions o;
-  o.q0 = Home();
-  UrControllerPeer peer(o);
-  UrArm arm(ConfigFor(peer));
-  arm.Connect();
+  Connected cell;
+  auto& [peer, arm] = cell;
   ASSERT_EQ(peer.programs().size(), 1u);
   EXPECT_NE(peer.programs()[0].find("def kittwin_control():"), std::string::npos);
   EXPECT_EQ(peer.requested_versions(), std::vector<uint16_t>{2});
@@ -124,14 +156,9 @@ TEST(UrArmTest, ConnectsUploadsTheControlProgramAndReportsState) {
 }
 
 TEST(UrArmTest, ExecutesATrajectoryAsStreamedServojSetpoints) {
-  UrPeerOptions o;
-  o.q0 = Home();
-  UrControllerPeer peer(o);
-  UrArm arm(ConfigFor(peer));
-  arm.Connect();
-  robot::JointVector q1 = Home();
-  q1[0] += 0.2;
-  q1[5] -= 0.1;
+  Connected cell;
+  auto& [peer, arm] = cell;
+  const robot::JointVector q1 = HomeTurned(0.2, -0.1);
   const auto traj = Move(Home(), q1, 0.4);
   const hw::MotionResult r = arm.Execute(traj);
   ASSERT_EQ(r.status, hw::MotionStatus::kDone) << r.message;
@@ -150,8 +177,7 @@ TEST(UrArmTest, ExecutesATrajectoryAsStreamedServojSetpoints) {
 // running) must wait for its own upload to start before it moves: the controller below takes
 // 0.3 s to replace the old program, and the old one's heartbeat goes on meanwhile.
 TEST(UrArmTest, ConnectWaitsForItsOwnProgramWhereAnEarlierOneStillBeats) {
-  UrPeerOptions o;
-  o.q0 = Home();
+  UrPeerOptions o = AtHome();
   o.program_replace_delay_s = 0.3;
   UrControllerPeer peer(o);
   {
@@ -160,36 +186,25 @@ TEST(UrArmTest, ConnectWaitsForItsOwnProgramWhereAnEarlierOneStillBeats) {
   }
   UrArm arm(ConfigFor(peer));
   arm.Connect();
-  robot::JointVector q1 = Home();
-  q1[0] += 0.2;
+  const robot::JointVector q1 = HomeTurned(0.2);
   const hw::MotionResult r = arm.Execute(Move(Home(), q1, 0.8));
   ASSERT_EQ(r.status, hw::MotionStatus::kDone) << r.message;
   EXPECT_LT((peer.q() - q1).cwiseAbs().maxCoeff(), 0.005);
 }
 
 TEST(UrArmTest, TimeScaleStretchesTheStream) {
-  UrPeerOptions o;
-  o.q0 = Home();
-  UrControllerPeer peer(o);
-  UrArmConfig c = ConfigFor(peer);
-  c.time_scale = 2.0;
-  UrArm arm(c);
-  arm.Connect();
-  robot::JointVector q1 = Home();
-  q1[0] += 0.1;
-  ASSERT_EQ(arm.Execute(Move(Home(), q1, 0.2)).status, hw::MotionStatus::kDone);
+  Connected cell(AtHome(), [](UrArmConfig& c) { c.time_scale = 2.0; });
+  auto& [peer, arm] = cell;
+  ASSERT_EQ(arm.Execute(Move(Home(), HomeTurned(0.1), 0.2)).status, hw::MotionStatus::kDone);
   EXPECT_EQ(peer.setpoints(), 50);  // 0.2 s * 2 at 125 Hz
 }
 
 TEST(UrArmTest, RefusesMotionOutsideLimitsWorkspaceAndSpeedCapWithoutSending) {
-  UrPeerOptions o;
-  o.q0 = Home();
-  UrControllerPeer peer(o);
-  UrArmConfig c = ConfigFor(peer);
-  c.limits.q_max_rad[0] = 0.1;
-  c.limits.workspace_max_m.z() = 1.0;
-  UrArm arm(c);
-  arm.Connect();
+  Connected cell(AtHome(), [](UrArmConfig& c) {
+    c.limits.q_max_rad[0] = 0.1;
+    c.limits.workspace_max_m.z() = 1.0;
+  });
+  auto& [peer, arm] = cell;
   robot::JointVector q1 = Home();
   q1[0] = 0.3;  // beyond the narrowed base limit
   hw::MotionResult r = arm.Execute(Move(Home(), q1, 1.0));
@@ -219,13 +234,10 @@ TEST(UrArmTest, RefusesMotionOutsideLimitsWorkspaceAndSpeedCapWithoutSending) {
 }
 
 TEST(UrArmTest, RefusesMotionUnlessRunningAndSafetyNormal) {
-  UrPeerOptions o;
-  o.q0 = Home();
-  UrControllerPeer peer(o);
-  UrArm arm(ConfigFor(peer));
-  arm.Connect();
-  robot::JointVector q1 = Home();
-  q1[0] += 0.1;
+  Connected cell;
+  UrControllerPeer& peer = cell.peer;
+  UrArm& arm = cell.arm;  // (a reference, not a binding: the lambdas below capture it)
+  const robot::JointVector q1 = HomeTurned(0.1);
   peer.SetSafetyMode(2);  // reduced
   ASSERT_TRUE(Eventually([&] { return arm.LatestRtdeState().safety_mode == 2; }));
   hw::MotionResult r = arm.Execute(Move(Home(), q1, 0.5));
@@ -242,41 +254,30 @@ TEST(UrArmTest, RefusesMotionUnlessRunningAndSafetyNormal) {
 }
 
 TEST(UrArmTest, ConnectFailsClearlyWhenTheProgramCannotStart) {
-  UrPeerOptions o;
-  o.q0 = Home();
+  UrPeerOptions o = AtHome();
   o.robot_mode = 3;  // power off
   UrControllerPeer peer(o);
   UrArmConfig c = ConfigFor(peer);
   c.script_start_timeout_s = 0.5;
   UrArm arm(c);
-  try {
-    arm.Connect();
-    FAIL() << "connected to a powered-off robot";
-  } catch (const RuntimeFailure& e) {
-    EXPECT_NE(std::string(e.what()).find("robot mode 3 (power off)"), std::string::npos)
-        << e.what();
-  }
+  EXPECT_THAT([&] { arm.Connect(); },
+              ThrowsMessage<RuntimeFailure>(HasSubstr("robot mode 3 (power off)")));
   EXPECT_EQ(arm.Execute(Move(Home(), Home(), 0.1)).status, hw::MotionStatus::kRejected);
   EXPECT_EQ(MotionCommands(peer.commands()), 0);
 }
 
 TEST(UrArmTest, ConnectSaysWhatItSawWhenTheRunningRobotDoesNotStartTheProgram) {
-  UrPeerOptions o;
-  o.q0 = Home();
+  UrPeerOptions o = AtHome();
   o.run_programs = false;  // robot mode 7 running, safety mode 1 normal
   UrControllerPeer peer(o);
   UrArmConfig c = ConfigFor(peer);
   c.script_start_timeout_s = 0.5;
   UrArm arm(c);
-  try {
-    arm.Connect();
-    FAIL() << "connected although the program never ran";
-  } catch (const RuntimeFailure& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("robot mode 7 (running), safety mode 1 (normal)"), std::string::npos) << m;
-    EXPECT_NE(m.find("the robot runs and its safety mode is normal"), std::string::npos) << m;
-    EXPECT_EQ(m.find("release the brakes"), std::string::npos) << m;
-  }
+  EXPECT_THAT([&] { arm.Connect(); },
+              ThrowsMessage<RuntimeFailure>(
+                  AllOf(HasSubstr("robot mode 7 (running), safety mode 1 (normal)"),
+                        HasSubstr("the robot runs and its safety mode is normal"),
+                        Not(HasSubstr("release the brakes")))));
 }
 
 // An arm that never moves, behind a controller that reports every motion done.
@@ -292,17 +293,12 @@ class StuckArm : public serve::ArmModel {
 };
 
 TEST(UrArmTest, DoneIsCheckedAgainstTheActualJoints) {
-  UrPeerOptions o;
-  o.q0 = Home();
+  UrPeerOptions o = AtHome();
   o.model = std::make_shared<StuckArm>(Home());
   o.done_without_arriving = true;
-  UrControllerPeer peer(o);
-  UrArm arm(ConfigFor(peer));
-  arm.Connect();
-  robot::JointVector q1 = Home();
-  q1[0] += 0.2;
-  q1[5] -= 0.1;
-  const hw::MotionResult r = arm.Execute(Move(Home(), q1, 0.5));
+  Connected cell(o);
+  UrArm& arm = cell.arm;
+  const hw::MotionResult r = arm.Execute(Move(Home(), HomeTurned(0.2, -0.1), 0.5));
   EXPECT_EQ(r.status, hw::MotionStatus::kNotReached) << r.message;
   EXPECT_NE(r.message.find("did not reach the target: joint errors [rad] = -0.2 0 0 0 0 0.1"),
             std::string::npos)
@@ -358,26 +354,18 @@ TEST(UrArmTest, WrongProtocolVersionFailsBeforeAnyProgramIsSent) {
   o.accept_protocol_v2 = false;
   UrControllerPeer peer(o);
   UrArm arm(ConfigFor(peer));
-  try {
-    arm.Connect();
-    FAIL() << "connected although the controller rejected protocol version 2";
-  } catch (const RuntimeFailure& e) {
-    EXPECT_NE(std::string(e.what()).find("protocol version 2"), std::string::npos) << e.what();
-  }
+  EXPECT_THAT([&] { arm.Connect(); },
+              ThrowsMessage<RuntimeFailure>(HasSubstr("protocol version 2")));
   EXPECT_EQ(peer.requested_versions(), std::vector<uint16_t>{2});
   EXPECT_TRUE(peer.programs().empty());
   EXPECT_EQ(arm.Execute(Move(Home(), Home(), 0.1)).status, hw::MotionStatus::kRejected);
 }
 
 TEST(UrArmTest, StopSendsAStopCommand) {
-  UrPeerOptions o;
-  o.q0 = Home();
-  UrControllerPeer peer(o);
-  UrArm arm(ConfigFor(peer));
-  arm.Connect();
-  arm.Stop();
-  EXPECT_TRUE(Eventually([&] { return HasStopCommand(peer.commands()); }));
-  EXPECT_EQ(MotionCommands(peer.commands()), 0);
+  Connected cell;
+  cell.arm.Stop();
+  EXPECT_TRUE(Eventually([&cell] { return HasStopCommand(cell.peer.commands()); }));
+  EXPECT_EQ(MotionCommands(cell.peer.commands()), 0);
 }
 
 }  // namespace
