@@ -1,12 +1,14 @@
 // RobotiqGripper against the libmodbus gripper peer: unit id and function codes on the wire,
 // activation, mode change, motion to a position, contact with an object, a fault and a gripper
 // that stops answering.
+#include "real/robotiq_gripper.h"
+
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
 #include "common/error.h"
-#include "real/robotiq_gripper.h"
 #include "serve/robotiq_gripper_peer.h"
 
 namespace kittwin::real {
@@ -14,6 +16,9 @@ namespace {
 
 using serve::GripperPeerOptions;
 using serve::RobotiqGripperPeer;
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 RobotiqConfig ConfigFor(const RobotiqGripperPeer& peer) {
   RobotiqConfig c;
@@ -23,10 +28,18 @@ RobotiqConfig ConfigFor(const RobotiqGripperPeer& peer) {
   return c;
 }
 
+// A gripper peer and a RobotiqGripper connected to it.
+struct Connected {
+  explicit Connected(const GripperPeerOptions& o = {}) : peer(o), gripper(ConfigFor(peer)) {
+    gripper.Connect();
+  }
+  RobotiqGripperPeer peer;
+  RobotiqGripper gripper;
+};
+
 TEST(RobotiqGripperTest, ActivatesWithUnitId2AndTheDataSheetFunctions) {
-  RobotiqGripperPeer peer(GripperPeerOptions{});
-  RobotiqGripper g(ConfigFor(peer));
-  g.Connect();
+  Connected cell;
+  auto& [peer, g] = cell;
   EXPECT_FALSE(g.GetStatus().gACT);
   ASSERT_TRUE(g.Activate(2.0)) << g.last_error();
   const hw::GripperStatus s = g.GetStatus();
@@ -48,9 +61,8 @@ TEST(RobotiqGripperTest, ActivatesWithUnitId2AndTheDataSheetFunctions) {
 }
 
 TEST(RobotiqGripperTest, ModeAndMotionToTheRequestedPosition) {
-  RobotiqGripperPeer peer(GripperPeerOptions{});
-  RobotiqGripper g(ConfigFor(peer));
-  g.Connect();
+  Connected cell;
+  auto& [peer, g] = cell;
   ASSERT_TRUE(g.Activate(2.0));
   g.SetMode(hw::GripperMode::kPinch);
   EXPECT_EQ(g.last_error(), "");
@@ -75,9 +87,8 @@ TEST(RobotiqGripperTest, ModeAndMotionToTheRequestedPosition) {
 TEST(RobotiqGripperTest, ContactWithAnObjectStopsTheFingers) {
   GripperPeerOptions o;
   o.simple.object_at = 120;
-  RobotiqGripperPeer peer(o);
-  RobotiqGripper g(ConfigFor(peer));
-  g.Connect();
+  Connected cell(o);
+  auto& g = cell.gripper;
   ASSERT_TRUE(g.Activate(2.0));
   g.Command(255, 128, 150);
   const hw::GripperStatus s = g.WaitForMotion(3.0);
@@ -91,41 +102,31 @@ TEST(RobotiqGripperTest, ContactWithAnObjectStopsTheFingers) {
 TEST(RobotiqGripperTest, ActivationFaultIsReported) {
   GripperPeerOptions o;
   o.simple.activation_fault = 0x0D;
-  RobotiqGripperPeer peer(o);
-  RobotiqGripper g(ConfigFor(peer));
-  g.Connect();
+  Connected cell(o);
+  auto& g = cell.gripper;
   EXPECT_FALSE(g.Activate(1.0));
-  EXPECT_NE(g.last_error().find("gFLT 0x0D"), std::string::npos) << g.last_error();
-  EXPECT_NE(g.last_error().find("activation fault"), std::string::npos) << g.last_error();
+  EXPECT_THAT(g.last_error(), AllOf(HasSubstr("gFLT 0x0D"), HasSubstr("activation fault")));
 }
 
 TEST(RobotiqGripperTest, FaultDuringMotionEndsTheWait) {
-  RobotiqGripperPeer peer(GripperPeerOptions{});
-  RobotiqGripper g(ConfigFor(peer));
-  g.Connect();
+  Connected cell;
+  auto& [peer, g] = cell;
   ASSERT_TRUE(g.Activate(2.0));
   peer.SetFault(0x0B);
   g.Command(200, 10, 50);
   const hw::GripperStatus s = g.WaitForMotion(2.0);
   EXPECT_EQ(s.gFLT, 0x0B);
-  EXPECT_NE(g.last_error().find("automatic release"), std::string::npos) << g.last_error();
+  EXPECT_THAT(g.last_error(), HasSubstr("automatic release"));
 }
 
 TEST(RobotiqGripperTest, AGripperThatStopsAnsweringThrowsNamingTheTimeout) {
-  RobotiqGripperPeer peer(GripperPeerOptions{});
-  RobotiqGripper g(ConfigFor(peer));
-  g.Connect();
+  Connected cell;
+  auto& [peer, g] = cell;
   ASSERT_TRUE(g.Activate(2.0));
   peer.StopAnswering();
-  try {
-    g.GetStatus();
-    FAIL() << "a silent gripper answered";
-  } catch (const RuntimeFailure& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("unit 2"), std::string::npos) << m;
-    EXPECT_NE(m.find("function 4"), std::string::npos) << m;
-    EXPECT_NE(m.find("no answer within"), std::string::npos) << m;
-  }
+  EXPECT_THAT([&cell] { cell.gripper.GetStatus(); },
+              ThrowsMessage<RuntimeFailure>(AllOf(HasSubstr("unit 2"), HasSubstr("function 4"),
+                                                  HasSubstr("no answer within"))));
   EXPECT_THROW(g.Command(10, 10, 10), RuntimeFailure);
 }
 
@@ -134,12 +135,7 @@ TEST(RobotiqGripperTest, NoGripperListening) {
   c.port = 1;  // nothing listens on port 1 here
   c.response_timeout_s = 0.2;
   RobotiqGripper g(c);
-  try {
-    g.Connect();
-    FAIL();
-  } catch (const RuntimeFailure& e) {
-    EXPECT_NE(std::string(e.what()).find("cannot connect"), std::string::npos) << e.what();
-  }
+  EXPECT_THAT([&] { g.Connect(); }, ThrowsMessage<RuntimeFailure>(HasSubstr("cannot connect")));
   EXPECT_THROW(g.GetStatus(), RuntimeFailure);
 }
 
