@@ -1,12 +1,19 @@
 // ParseRealCellConfig: declared keys with defaults and ranges, required keys, and clear
 // InputErrors naming the key and value for bad, missing and unknown keys.
+#include "real/real_config.h"
+
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "common/error.h"
-#include "real/real_config.h"
 
 namespace kittwin::real {
 namespace {
+
+using ::testing::AllOf;
+using ::testing::HasSubstr;
 
 ParamSet Minimal() {
   ParamSet p("scenes/real_cell.yaml: hardware");
@@ -20,13 +27,14 @@ ParamSet Minimal() {
   return p;
 }
 
+// The InputError ParseRealCellConfig gives, or "(accepted)".
 std::string ErrorOf(const ParamSet& p) {
   try {
     ParseRealCellConfig(p);
   } catch (const InputError& e) {
     return e.what();
   }
-  return "";
+  return "(accepted)";
 }
 
 TEST(RealConfigTest, MinimalConfigGetsTheDocumentedDefaults) {
@@ -84,14 +92,8 @@ TEST(RealConfigTest, StartJointsMustPutTheFlangeInsideTheWorkspaceBox) {
   ParamSet q = Minimal();
   q.Set("workspace.min_m", "-0.2,-1.0,0.0");
   q.Set("start_joints", "0, -1.5708, 1.5708, -1.5708, -1.5708, 0");  // the twin's home: x -0.69
-  try {
-    ParseRealCellConfig(q);
-    FAIL() << "a start outside the workspace box was accepted";
-  } catch (const InputError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("key 'start_joints'"), std::string::npos) << m;
-    EXPECT_NE(m.find("outside the workspace box"), std::string::npos) << m;
-  }
+  EXPECT_THAT(ErrorOf(q),
+              AllOf(HasSubstr("key 'start_joints'"), HasSubstr("outside the workspace box")));
 }
 
 TEST(RealConfigTest, MissingRequiredKeysAreNamed) {
@@ -102,9 +104,8 @@ TEST(RealConfigTest, MissingRequiredKeysAreNamed) {
     ParamSet p("scenes/real_cell.yaml: hardware");
     for (const auto& [k, v] : full.values())
       if (k != key) p.Set(k, v);
-    const std::string e = ErrorOf(p);
-    EXPECT_NE(e.find(std::string("key '") + key + "' is missing"), std::string::npos) << e;
-    EXPECT_NE(e.find("scenes/real_cell.yaml"), std::string::npos) << e;
+    EXPECT_THAT(ErrorOf(p), AllOf(HasSubstr(std::string("key '") + key + "' is missing"),
+                                  HasSubstr("scenes/real_cell.yaml")));
   }
 }
 
@@ -132,17 +133,14 @@ TEST(RealConfigTest, BadValuesNameKeyAndValue) {
   for (const auto& c : cases) {
     ParamSet p = Minimal();
     p.Set(c.key, c.value, "line 12");
-    const std::string e = ErrorOf(p);
-    EXPECT_NE(e.find(c.key), std::string::npos) << c.key << ": " << e;
-    EXPECT_NE(e.find(c.expect), std::string::npos) << c.key << ": " << e;
+    EXPECT_THAT(ErrorOf(p), AllOf(HasSubstr(c.key), HasSubstr(c.expect)));
   }
 }
 
 TEST(RealConfigTest, UnknownKeysAreRejected) {
   ParamSet p = Minimal();
   p.Set("arm.hots", "1.2.3.4");
-  const std::string e = ErrorOf(p);
-  EXPECT_NE(e.find("unknown key(s) 'arm.hots'"), std::string::npos) << e;
+  EXPECT_THAT(ErrorOf(p), HasSubstr("unknown key(s) 'arm.hots'"));
 }
 
 }  // namespace
@@ -177,14 +175,8 @@ TEST(RealConfigTest, ABadHardwareValueInTheFileNamesFileAndKey) {
   const scene::Scene s = scene::LoadScene("scenes/real_cell.example.yaml");
   ParamSet p = s.hardware;
   p.Set("arm.watchdog_s", "5");
-  try {
-    ParseRealCellConfig(p);
-    FAIL();
-  } catch (const InputError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("real_cell.example.yaml: hardware"), std::string::npos) << m;
-    EXPECT_NE(m.find("arm.watchdog_s"), std::string::npos) << m;
-  }
+  EXPECT_THAT(ErrorOf(p),
+              AllOf(HasSubstr("real_cell.example.yaml: hardware"), HasSubstr("arm.watchdog_s")));
 }
 
 }  // namespace
