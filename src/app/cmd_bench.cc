@@ -36,6 +36,7 @@ RunFn SetupBench(CLI::App& app) {
     bench::SimRunnerOptions ro;
     ro.strategy = cli->strategy;
     ro.seed = seed;
+    ro.frame_dump = VisionFrameDumpFromEnvironment();
     bench::SimIterationRunner runner(s, ro);
     return bench::RunBench(o, &runner);
 #else

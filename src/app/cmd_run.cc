@@ -96,6 +96,7 @@ int RunOnRealCell(const RunCli& cli, const scene::Scene& s, const bench::BenchOp
   ro.seed = seed;
   ro.hw = {&gate.arm(), &gate.gripper(), camera, cell.clock.get()};
   ro.X_FC = config.X_FC;
+  ro.frame_dump = VisionFrameDumpFromEnvironment();
   if (cli.score == "ask") {
     ro.ask = [](const bench::AttemptRecord& r) { return bench::AskOperator(std::cin, std::cout, r); };
   }
@@ -160,7 +161,12 @@ RunFn SetupRun(CLI::App& app) {
       throw InputError("option --score: value 'ask' needs backend real without --dry-run (the "
                        "twin scores against its truth), scene " + cli->scene);
     }
-    bench::SimRunnerOptions ro{cli->strategy, seed, true, cli->fps, {}, {}};
+    bench::SimRunnerOptions ro;
+    ro.strategy = cli->strategy;
+    ro.seed = seed;
+    ro.keep_every_picture = true;
+    ro.outside_fps = cli->fps;
+    ro.frame_dump = VisionFrameDumpFromEnvironment();
     std::unique_ptr<real::DryRunArm> dry;
     const std::filesystem::path script = std::filesystem::path(cli->out) / "urscript.script";
     if (cli->dry_run) {

@@ -54,7 +54,7 @@ int RunVision(const VisionOptions& o) {
   EnsureDirectory(o.out);
   std::unique_ptr<vision::DebugSink> sink;
   if (o.debug) sink = std::make_unique<vision::DebugSink>(o.out);
-  const vision::Pipeline pipe(params);
+  const vision::Pipeline pipe(params, VisionFrameDumpFromEnvironment());
   vision::DetectionResult found;
   PosedFrame holes_frame = objects_frame;
   if (o.holes.empty()) {

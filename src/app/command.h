@@ -5,8 +5,13 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
+
+namespace kittwin::vision {
+class FrameDump;
+}
 
 namespace kittwin::app {
 
@@ -20,6 +25,11 @@ struct CommandEntry {
 };
 
 std::vector<CommandEntry>& CommandRegistry();
+
+/// KITTWIN_VISION_DUMP_DIR=DIR: a dump that keeps every frame the vision sees and every ICP it
+/// draws in DIR; null when the variable is unset or empty. A command that runs the vision asks
+/// once and hands the dump to its pipelines (vision reads no environment).
+std::shared_ptr<vision::FrameDump> VisionFrameDumpFromEnvironment();
 
 struct CommandRegistrar {
   CommandRegistrar(std::string name, std::string description, SetupFn setup) {

@@ -19,6 +19,11 @@ std::vector<CommandEntry>& CommandRegistry() {
   static std::vector<CommandEntry> registry;
   return registry;
 }
+
+std::shared_ptr<vision::FrameDump> VisionFrameDumpFromEnvironment() {
+  const char* dir = std::getenv("KITTWIN_VISION_DUMP_DIR");
+  return dir && *dir ? std::make_shared<vision::FrameDump>(dir) : nullptr;
+}
 }  // namespace kittwin::app
 
 int main(int argc, char** argv) {
@@ -53,9 +58,6 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (verbose > 0) SetLogLevel(verbose > 1 ? LogLevel::kDebug : LogLevel::kInfo);
-  // KITTWIN_VISION_DUMP_DIR=DIR: every frame the vision sees and every ICP it draws go to DIR.
-  if (const char* dir = std::getenv("KITTWIN_VISION_DUMP_DIR"); dir && *dir)
-    vision::Pipeline::SetFrameDump(std::make_shared<vision::FrameDump>(dir));
   try {
     for (auto& [sub, run] : runs) {
       if (sub->parsed()) return run();

@@ -177,7 +177,7 @@ RealIterationRunner::RealIterationRunner(const scene::Scene& scene, RealRunnerOp
 IterationOutcome RealIterationRunner::Run(int iteration, const std::filesystem::path&,
                                           const std::filesystem::path&, AttemptSink& sink) {
   const Rng it = Rng::ForIteration(options_.seed, static_cast<uint64_t>(iteration));
-  task::VisionPerception vision(scene_.vision);
+  task::VisionPerception vision(scene_.vision, options_.frame_dump);
   Recorder recorder(scene_, options_, sink, iteration);
   OverviewKeeper perception(vision, recorder.objects);
   task::CellDescription desc = CellFromScene(scene_);

@@ -7,12 +7,17 @@
 
 #include <functional>
 #include <iosfwd>
+#include <memory>
 #include <optional>
 #include <string>
 
 #include "bench/runner.h"
 #include "scene/scene.h"
 #include "task/kitting_task.h"
+
+namespace kittwin::vision {
+class FrameDump;
+}
 
 namespace kittwin::bench {
 
@@ -36,6 +41,8 @@ struct RealRunnerOptions {
   std::optional<Pose> X_FC;  // the hand-eye of the hardware section (else the scene camera's)
   /// Optional: asked after each attempt (the record as the task reports it); nullopt = no answer.
   std::function<std::optional<OperatorVerdict>(const AttemptRecord&)> ask;
+  /// Optional: where the task's vision leaves every frame it sees and every ICP (null: nowhere).
+  std::shared_ptr<vision::FrameDump> frame_dump;
 };
 
 class RealIterationRunner : public IterationRunner {

@@ -108,7 +108,7 @@ IterationOutcome SimIterationRunner::Run(int iteration, const fs::path& run_dir,
                             impl_->renderer);
   StageTimes times;
   TimedCamera camera(sim_camera, times.render);
-  task::VisionPerception vision(scene.vision);
+  task::VisionPerception vision(scene.vision, impl_->options.frame_dump);
   TimedPerception perception(vision, times.vision);
   const task::CellDescription desc = CellFromScene(scene);
   task::PlanningMotion planning(desc);

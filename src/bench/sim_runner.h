@@ -14,6 +14,10 @@
 #include "hw/arm.h"
 #include "scene/scene.h"
 
+namespace kittwin::vision {
+class FrameDump;
+}
+
 namespace kittwin::bench {
 
 struct SimRunnerOptions {
@@ -29,6 +33,8 @@ struct SimRunnerOptions {
   /// Optional: the arm's joints at the start (kittwin run --dry-run: hardware.start_joints),
   /// instead of the twin's home configuration.
   std::optional<robot::JointVector> start_q;
+  /// Optional: where the task's vision leaves every frame it sees and every ICP (null: nowhere).
+  std::shared_ptr<vision::FrameDump> frame_dump;
 };
 
 class SimIterationRunner : public IterationRunner {

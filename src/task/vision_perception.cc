@@ -17,10 +17,13 @@ Blob BlobFromDetection(const vision::Detection& d, int id) {
   return b;
 }
 
-VisionPerception::VisionPerception(const ParamSet& vision_section)
-    : pipeline_(vision::VisionParams::FromParamSet(vision_section)) {}
+VisionPerception::VisionPerception(const ParamSet& vision_section,
+                                   std::shared_ptr<vision::FrameDump> dump)
+    : pipeline_(vision::VisionParams::FromParamSet(vision_section), std::move(dump)) {}
 
-VisionPerception::VisionPerception(vision::VisionParams params) : pipeline_(std::move(params)) {}
+VisionPerception::VisionPerception(vision::VisionParams params,
+                                   std::shared_ptr<vision::FrameDump> dump)
+    : pipeline_(std::move(params), std::move(dump)) {}
 
 std::vector<Blob> VisionPerception::Detect(const PosedFrame& frame, vision::ViewKind view) {
   const vision::DetectionResult r = pipeline_.Detect(frame, view);

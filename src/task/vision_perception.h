@@ -1,8 +1,11 @@
 // The Perception port on the real vision pipeline (src/vision): detections become Blobs (W xy
 // outlines), matching is the pipeline's greedy (paper) or global (Hungarian) mode, the principal
 // axis its PCA, the rotation its ICP in paper or robust mode. Reads the scene's vision: section
-// (VisionParams::FromParamSet: InputError on a bad or unknown key).
+// (VisionParams::FromParamSet: InputError on a bad or unknown key). A FrameDump handed in keeps
+// every frame the pipeline sees and every ICP it draws.
 #pragma once
+
+#include <memory>
 
 #include "common/params.h"
 #include "task/perception.h"
@@ -12,8 +15,10 @@ namespace kittwin::task {
 
 class VisionPerception : public Perception {
  public:
-  explicit VisionPerception(const ParamSet& vision_section);
-  explicit VisionPerception(vision::VisionParams params);
+  explicit VisionPerception(const ParamSet& vision_section,
+                            std::shared_ptr<vision::FrameDump> dump = nullptr);
+  explicit VisionPerception(vision::VisionParams params,
+                            std::shared_ptr<vision::FrameDump> dump = nullptr);
 
   std::vector<Blob> Objects(const PosedFrame& frame) override;
   std::vector<Blob> Holes(const PosedFrame& frame) override;

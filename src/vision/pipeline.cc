@@ -61,18 +61,8 @@ std::vector<Eigen::Vector2d> PlanarOutline(const Detection& d) {
   return out;
 }
 
-Pipeline::Pipeline(VisionParams p) : p_(std::move(p)) {}
-
-namespace {
-
-std::shared_ptr<FrameDump>& Dump() {
-  static std::shared_ptr<FrameDump> dump;
-  return dump;
-}
-
-}  // namespace
-
-void Pipeline::SetFrameDump(std::shared_ptr<FrameDump> dump) { Dump() = std::move(dump); }
+Pipeline::Pipeline(VisionParams p, std::shared_ptr<FrameDump> dump)
+    : p_(std::move(p)), dump_(std::move(dump)) {}
 
 void FrameDump::Frame(const PosedFrame& frame, const std::vector<ViewKind>& views,
                       const DetectionResult& r) {
@@ -168,7 +158,7 @@ DetectionResult Pipeline::DetectViews(const PosedFrame& frame, const std::vector
     for (auto& d : res.detections) out.detections.push_back(std::move(d));
     for (auto& r : res.rejected) out.rejected.push_back(std::move(r));
   }
-  if (const auto& dump = Dump()) dump->Frame(frame, views, out);
+  if (dump_) dump_->Frame(frame, views, out);
   return out;
 }
 
@@ -220,7 +210,7 @@ void Pipeline::DrawHoleRotation(const Detection& object, const Detection& hole,
     debug->Save("icp_" + std::to_string(object.id) + "_" + std::to_string(hole.id), DrawIcp(r));
   }
   // With a frame dump every ICP the caller asks for is drawn there too.
-  if (const auto& dump = Dump()) dump->Icp(object, hole, r);
+  if (dump_) dump_->Icp(object, hole, r);
 }
 
 }  // namespace kittwin::vision

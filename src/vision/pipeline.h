@@ -4,8 +4,9 @@
 // simulator: input is a PosedFrame (uint16 mm depth, intrinsics, X_WC); outputs are in W (m).
 // VisionParams::FromParamSet reads the scene's whole vision: section and throws InputError on
 // an unknown key or a bad value. Expected outcomes (nothing found) are empty results.
-// With a FrameDump set (the app sets one for KITTWIN_VISION_DUMP_DIR), Detect also writes every
-// frame it sees to the dump's folder, to replay a frame seen inside the task with `kittwin vision`.
+// A pipeline given a FrameDump (the program hands one in for KITTWIN_VISION_DUMP_DIR) also writes
+// every frame it sees to the dump's folder, to replay a frame seen inside the task with
+// `kittwin vision`.
 #pragma once
 
 #include <atomic>
@@ -76,12 +77,10 @@ class FrameDump {
 
 class Pipeline {
  public:
-  /// Where every pipeline of this program leaves its frames and ICPs from now on (null: nowhere).
-  /// Set it before any pipeline runs; vision itself reads no environment.
-  static void SetFrameDump(std::shared_ptr<FrameDump> dump);
-
   Pipeline() = default;
-  explicit Pipeline(VisionParams p);
+  /// `dump`: where this pipeline leaves every frame it sees and every ICP it draws (null:
+  /// nowhere). Pipelines that share a dump number into it in the order they come.
+  explicit Pipeline(VisionParams p, std::shared_ptr<FrameDump> dump = nullptr);
 
   /// Detections of one view in one frame; ids from first_id. InputError if the frame's depth
   /// does not have width*height pixels.
@@ -109,6 +108,7 @@ class Pipeline {
       DebugSink* debug = nullptr) const;
 
   const VisionParams& params() const { return p_; }
+  const std::shared_ptr<FrameDump>& frame_dump() const { return dump_; }
 
  private:
   // The pictures of one ICP (the debug sink's and the frame dump's).
@@ -117,6 +117,7 @@ class Pipeline {
   DetectionResult DetectViews(const PosedFrame& frame, const std::vector<ViewKind>& views,
                               DebugSink* debug, int first_id) const;
   VisionParams p_;
+  std::shared_ptr<FrameDump> dump_;
 };
 
 /// W xy of an outline.

@@ -65,7 +65,7 @@ TEST(ServedTwinTest, KittwinRunDrivesTheServedTwinThroughAWholeIteration) {
   // The in-process twin's outcome of the same iteration (seed, layout, sensor, task streams).
   bench::AttemptRecord in_process;
   {
-    bench::SimIterationRunner runner(s, {"paper", s.seed, false, 0, {}, {}, {}});
+    bench::SimIterationRunner runner(s, {"paper", s.seed, false, 0, {}, {}, {}, {}});
     bench::BenchOptions b;
     b.info = bench::RunInfoForScene(s, kCell, s.seed, "paper", 1);
     b.out_dir = d / "twin";

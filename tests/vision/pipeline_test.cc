@@ -172,21 +172,21 @@ TEST(PipelineTest, HoleRotationsOfAllMatchesEqualEachAlone) {
 // detections) and every ICP asked for; without one nothing is written.
 TEST(PipelineTest, AFrameDumpKeepsEveryFrameAndIcp) {
   const auto parts = PaperLikeParts();
-  const Pipeline pipe;
   const Frames f = MakeFrames(parts, 0);
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / ("kittwin_dump_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
-  pipe.Detect(f.objects, ViewKind::kObjects);
+  const auto dump = std::make_shared<FrameDump>(dir);
+  const Pipeline plain, pipe(VisionParams{}, dump), other(VisionParams{}, dump);
+  plain.Detect(f.objects, ViewKind::kObjects);
   EXPECT_FALSE(std::filesystem::exists(dir));
-  Pipeline::SetFrameDump(std::make_shared<FrameDump>(dir));
   const auto objects = pipe.Detect(f.objects, ViewKind::kObjects).detections;
-  const auto holes = pipe.Detect(f.holes, ViewKind::kHoles, nullptr, 100).detections;
+  // A second pipeline with the same dump numbers on.
+  const auto holes = other.Detect(f.holes, ViewKind::kHoles, nullptr, 100).detections;
   ASSERT_FALSE(objects.empty());
   ASSERT_FALSE(holes.empty());
   pipe.HoleRotation(objects[0], holes[0], IcpMode::kRobust);
-  Pipeline::SetFrameDump(nullptr);
-  pipe.Detect(f.holes, ViewKind::kHoles);
+  plain.Detect(f.holes, ViewKind::kHoles);
   EXPECT_TRUE(std::filesystem::exists(dir / "0000_objects" / "depth.png"));
   EXPECT_TRUE(std::filesystem::exists(dir / "0000_objects" / "camera.json"));
   EXPECT_TRUE(std::filesystem::exists(dir / "0001_holes" / "detections.txt"));
