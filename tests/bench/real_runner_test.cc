@@ -13,6 +13,7 @@
 #include <regex>
 #include <sstream>
 
+#include "../real/peers/wired_twin.h"
 #include "bench/results_log.h"
 #include "bench/sim_runner.h"
 #include "common/file_io.h"
@@ -20,10 +21,6 @@
 #include "real/robotiq_gripper.h"
 #include "real/tcp_socket.h"
 #include "real/ur_arm.h"
-#include "scene/layout.h"
-#include "sim/sim_camera.h"
-#include "sim/sim_cell.h"
-#include "serve/sim_backed_models.h"
 
 namespace kittwin::bench {
 namespace {
@@ -75,39 +72,10 @@ TEST(RealRunnerTest, TheOperatorAnswersByNumberOrWordAndIsAskedAgain) {
 
 TEST(RealRunnerTest, TheTaskOverTheWireWritesItsOwnOutcomes) {
   const scene::Scene scene = scene::LoadScene(kCell);
-  const Rng it = Rng::ForIteration(scene.seed, 0);
-  Rng layout_rng = it.Derive("layout");
-  sim::SimCell cell(scene, scene::SampleLayout(scene, layout_rng));
-  sim::SimCamera camera(cell.world(), scene.camera, it.Derive("sensor"), {}, &cell.clock());
-  auto arm_model = std::make_shared<serve::SimArmModel>(cell.arm(), cell.clock());
-  serve::UrPeerOptions ao;
-  ao.model = arm_model;
-  ao.settle_timeout_s = 120;
-  serve::UrControllerPeer ur(ao);
-  serve::GripperPeerOptions go;
-  go.model = std::make_shared<serve::SimGripperModel>(cell.gripper(), cell.clock());
-  go.max_elapsed_per_request_s = 0.02;
-  serve::RobotiqGripperPeer robotiq(go);
-  real::UrArmConfig ac;
-  ac.rtde_port = ur.rtde_port();
-  ac.script_port = ur.script_port();
-  ac.watchdog_s = 0.5;
-  ac.settle_timeout_s = 120;
-  ac.limits.max_joint_speed_rad_s = 3.2;
-  ac.limits.max_tcp_speed_m_s = 3.0;
-  ac.limits.workspace_min_m = Eigen::Vector3d(-1.5, -1.5, -0.3);
-  ac.limits.workspace_max_m = Eigen::Vector3d(1.5, 1.5, 1.5);
-  real::UrArm arm(ac);
-  arm.Connect();
-  real::RobotiqConfig gc;
-  gc.port = robotiq.port();
-  gc.response_timeout_s = 2.0;
-  real::RobotiqGripper gripper(gc);
-  gripper.Connect();
-
+  testing::WiredTwin twin(scene);
   RealRunnerOptions o;
   o.seed = scene.seed;
-  o.hw = {&arm, &gripper, &camera, &cell.clock()};
+  o.hw = {&twin.arm, &twin.gripper, &twin.camera, &twin.cell.clock()};
   RealIterationRunner runner(scene, o);
   BenchOptions b;
   b.info = RunInfoForScene(scene, kCell, scene.seed, "paper", 1);
@@ -123,7 +91,7 @@ TEST(RealRunnerTest, TheTaskOverTheWireWritesItsOwnOutcomes) {
   EXPECT_EQ(r.position_error_m, -1);  // no truth
   EXPECT_TRUE(r.slip_true_m.empty());
   EXPECT_EQ(r.note.rfind("placed", 0), 0u) << r.note;  // the task's own outcome
-  EXPECT_GT(arm.motions_sent(), 2);
+  EXPECT_GT(twin.arm.motions_sent(), 2);
   EXPECT_TRUE(fs::exists(b.out_dir / "report.md"));
 }
 

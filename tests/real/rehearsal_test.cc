@@ -7,14 +7,8 @@
 #include <gtest/gtest.h>
 
 #include "bench/cell_from_scene.h"
-#include "common/rng.h"
-#include "real/robotiq_gripper.h"
-#include "real/ur_arm.h"
-#include "sim/sim_camera.h"
-#include "sim/sim_cell.h"
-#include "scene/layout.h"
+#include "peers/wired_twin.h"
 #include "scene/scene.h"
-#include "serve/sim_backed_models.h"
 #include "task/kitting_task.h"
 #include "task/planning_motion.h"
 #include "task/strategy_params.h"
@@ -25,38 +19,8 @@ namespace {
 
 TEST(RehearsalTest, TheKittingTaskForOnePartOverTheWireWithTheTwinBehind) {
   const scene::Scene scene = scene::LoadScene("tests/real/peers/rehearsal_cell.yaml");
-  const Rng it = Rng::ForIteration(scene.seed, 0);
-  Rng layout_rng = it.Derive("layout");
-  const scene::Layout layout = scene::SampleLayout(scene, layout_rng);
-  sim::SimCell cell(scene, layout);
-  sim::SimCamera camera(cell.world(), scene.camera, it.Derive("sensor"), {}, &cell.clock());
-
-  auto arm_model = std::make_shared<serve::SimArmModel>(cell.arm(), cell.clock());
-  serve::UrPeerOptions ao;
-  ao.model = arm_model;
-  ao.settle_timeout_s = 120;
-  serve::UrControllerPeer ur(ao);
-  serve::GripperPeerOptions go;
-  go.model = std::make_shared<serve::SimGripperModel>(cell.gripper(), cell.clock());
-  go.max_elapsed_per_request_s = 0.02;
-  serve::RobotiqGripperPeer robotiq(go);
-
-  UrArmConfig ac;
-  ac.rtde_port = ur.rtde_port();
-  ac.script_port = ur.script_port();
-  ac.watchdog_s = 0.5;
-  ac.settle_timeout_s = 120;
-  ac.limits.max_joint_speed_rad_s = 3.2;
-  ac.limits.max_tcp_speed_m_s = 3.0;
-  ac.limits.workspace_min_m = Eigen::Vector3d(-1.5, -1.5, -0.3);
-  ac.limits.workspace_max_m = Eigen::Vector3d(1.5, 1.5, 1.5);
-  UrArm arm(ac);
-  arm.Connect();
-  RobotiqConfig gc;
-  gc.port = robotiq.port();
-  gc.response_timeout_s = 2.0;
-  RobotiqGripper gripper(gc);
-  gripper.Connect();
+  testing::WiredTwin twin(scene);
+  auto& [it, cell, camera, arm_model, ur, robotiq, arm, gripper] = twin;
 
   task::VisionPerception perception(scene.vision);
   const task::CellDescription desc = bench::CellFromScene(scene);
