@@ -27,6 +27,7 @@ void CellDynamicsWorld::performDiscreteCollisionDetection() {
   if (normals_follow_bodies) turner_.Turn(*this);
   btMultiBodyDynamicsWorld::performDiscreteCollisionDetection();
   if (normals_follow_bodies) turner_.Remember(*this);
+  if (after_narrow_phase) after_narrow_phase();
 }
 
 CellDynamicsWorld::CellDynamicsWorld(btDispatcher* d, btBroadphaseInterface* b,

@@ -7,6 +7,8 @@
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <btBulletDynamicsCommon.h>
 
+#include <functional>
+
 #include "physics/contact_normals.h"
 
 namespace kittwin::physics {
@@ -30,6 +32,8 @@ class CellDynamicsWorld : public btMultiBodyDynamicsWorld {
   /// (contact_normals.h; WorldOptions::contact_normals_follow_bodies).
   bool normals_follow_bodies = true;
   void performDiscreteCollisionDetection() override;
+  /// Called after each narrow phase, before the solver (the world's free-motion decision).
+  std::function<void()> after_narrow_phase;
 
   /// `contact_islands`: a ContactIslandManager in place of Bullet's own.
   CellDynamicsWorld(btDispatcher* d, btBroadphaseInterface* b, btMultiBodyConstraintSolver* s,

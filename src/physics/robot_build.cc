@@ -199,6 +199,8 @@ void World::Impl::AddColliders() {
     col->setCollisionShape(compound.get());
     shapes.push_back(std::move(compound));
     ConfigureBody(col.get(), l.gripper ? options.finger_friction : options.robot_friction);
+    if (options.friction_anchors)  // world_build.cc: anchors where the robot touches
+      col->setCollisionFlags(col->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
     // Finger pads touch over a patch, not a point: torsional friction about the contact normal.
     // Bullet 3.24 combines spinning0 x mu1 + spinning1 x mu0, so a pad (0.01, mu 2.0) on a part
     // (1.0, mu 0.5) limits the torque at 2.005 m x the normal force: turning about the normal is
@@ -229,10 +231,8 @@ void World::Impl::AddDrives() {
   for (size_t j = 0; j < dof_link.size(); ++j) {
     const RobotLink& l = links[dof_link[j]];
     const double effort = l.joint->effort > 0 ? l.joint->effort : 100.0;
-    auto m =
-        std::make_unique<btMultiBodyJointMotor>(mb, l.mb_link, 0, 0.0, effort * options.step_s);
-    m->setPositionTarget(0.0, 0.2);
-    m->setVelocityTarget(0.0, 1.0);
+    auto m = std::make_unique<JointDrive>(mb, l.mb_link, effort * options.step_s);
+    m->Aim(0.0, 0.0, 0.2, 1.0, effort * options.step_s);
     world->addMultiBodyConstraint(m.get());
     motors.push_back(std::move(m));
     const double range = l.joint->upper - l.joint->lower;

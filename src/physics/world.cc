@@ -2,6 +2,7 @@
 
 // physics::World after it is built (world_build.cc): stepping, the truth queries, the visual
 // bodies and the robot's joints and links. The contact queries are in world_contacts.cc.
+#include <algorithm>
 #include <cmath>
 
 #include "physics/world_impl.h"
@@ -9,9 +10,64 @@
 namespace kittwin::physics {
 
 void World::Step() {
-  impl_->world->stepSimulation(impl_->options.step_s, 0, impl_->options.step_s);
-  impl_->UpdateKinematics();
-  ++impl_->steps;
+  Impl& I = *impl_;
+  if (I.mb) {
+    I.q_before.resize(I.dof_link.size());
+    I.qd_before.resize(I.dof_link.size());
+    for (size_t j = 0; j < I.dof_link.size(); ++j) {
+      const int link = I.links[I.dof_link[j]].mb_link;
+      I.q_before[j] = I.mb->getJointPos(link);
+      I.qd_before[j] = I.mb->getJointVel(link);
+    }
+  }
+  I.robot_free = false;
+  I.world->stepSimulation(I.options.step_s, 0, I.options.step_s);
+  if (I.robot_free) I.MoveRobotFreely();
+  I.UpdateKinematics();
+  ++I.steps;
+}
+
+// A robot link and a body that is not the robot share a manifold with a point: the contact the
+// narrow phase found this step, speculative points within the breaking threshold included.
+bool World::Impl::RobotTouchesAnything() const {
+  btDispatcher& d = *world->getDispatcher();
+  for (int m = 0; m < d.getNumManifolds(); ++m) {
+    const btPersistentManifold* pm = d.getManifoldByIndexInternal(m);
+    if (pm->getNumContacts() == 0) continue;
+    if ((RobotLinkOf(pm->getBody0()) >= 0) != (RobotLinkOf(pm->getBody1()) >= 0)) return true;
+  }
+  return false;
+}
+
+// Called between the narrow phase and the solver. A robot that touches nothing has no row but
+// its drives', and those the drives' law solves exactly: the solver is left the parts alone.
+void World::Impl::DecideFreeMotion() {
+  if (!mb) return;
+  robot_free = options.free_motion && !RobotTouchesAnything();
+  for (auto& m : motors) m->SetSolved(!robot_free);
+  if (robot_free) ++free_steps;
+}
+
+// Each joint at the velocity its drive's converged row would give, from the state at the start
+// of the step, and at its position after the step (semi-implicit Euler, as Bullet integrates),
+// held inside its limits: the solved step's result while nothing resists the robot.
+void World::Impl::MoveRobotFreely() {
+  const double dt = options.step_s;
+  for (size_t j = 0; j < dof_link.size(); ++j) {
+    const RobotLink& l = links[dof_link[j]];
+    double qd = motors[j]->FreeVelocity(q_before[j], qd_before[j], dt);
+    double q = q_before[j] + qd * dt;
+    if (const btMultiBodyJointLimitConstraint* lim = dof_limit[j]) {
+      const double lo = lim->getLowerBound(), hi = lim->getUpperBound();
+      if (q < lo || q > hi) {
+        q = std::clamp(q, lo, hi);
+        qd = 0.0;
+      }
+    }
+    mb->setJointPos(l.mb_link, q);
+    mb->setJointVel(l.mb_link, qd);
+    motors[j]->SetSolved(true);
+  }
 }
 
 void World::StepFor(double duration_s) {
@@ -21,6 +77,7 @@ void World::StepFor(double duration_s) {
 
 double World::time_s() const { return impl_->steps * impl_->options.step_s; }
 int64_t World::step_count() const { return impl_->steps; }
+int64_t World::free_motion_steps() const { return impl_->free_steps; }
 const WorldOptions& World::options() const { return impl_->options; }
 
 int World::num_parts() const { return static_cast<int>(impl_->parts.size()); }
@@ -98,10 +155,7 @@ double World::JointVelocity(int j) const {
 
 void World::SetJointMotor(int j, double q_target, double qd_target, double kp, double kd,
                           double max_effort_nm) {
-  btMultiBodyJointMotor* m = impl_->motors.at(j).get();
-  m->setPositionTarget(q_target, kp);
-  m->setVelocityTarget(qd_target, kd);
-  m->setMaxAppliedImpulse(max_effort_nm * impl_->options.step_s);
+  impl_->motors.at(j)->Aim(q_target, qd_target, kp, kd, max_effort_nm * impl_->options.step_s);
 }
 
 void World::SetJointLimits(int j, double lower, double upper) {

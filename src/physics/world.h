@@ -43,7 +43,9 @@ struct WorldOptions {
   double table_friction = 0.6;   // physics.table_friction
   double box_friction = 0.6;     // physics.box_friction
   double robot_friction = 0.5;   // physics.robot_friction (arm links)
-  bool friction_anchors = true;  // physics.friction_anchors
+  /// physics.friction_anchors: contact points with the robot keep their friction anchors (Bullet
+  /// CF_HAS_FRICTION_ANCHOR: a point inside its friction cone persists); other pairs have none.
+  bool friction_anchors = true;
   bool allow_sleep = true;       // physics.allow_sleep: resting parts deactivate
   /// physics.contact_islands: simulation islands joined by contact points only (Bullet joins
   /// every AABB overlap, which kept resting parts near the arm awake); false = Bullet's islands.
@@ -57,6 +59,9 @@ struct WorldOptions {
   bool box_hull_fillers = true;
   bool joint_limits = true;  // physics.joint_limits: limit constraints on finite-range joints
   double residual_threshold = 0.0;  // physics.residual_threshold: solver stops below it
+  /// physics.free_motion: in a step where no robot link touches anything, the joints move by
+  /// their drives' law in closed form instead of through the solver (world.cc).
+  bool free_motion = true;
   /// Parts to create (indices into scene.parts); empty = all. For tests of one part alone.
   std::vector<int> only_parts;
 
@@ -83,6 +88,8 @@ class World {
   void StepFor(double duration_s);
   double time_s() const;
   int64_t step_count() const;
+  /// Steps in which the robot touched nothing and its drives' law moved it (options.free_motion).
+  int64_t free_motion_steps() const;
   const WorldOptions& options() const;
 
   // ---- Truth: simulator and scoring only ----------------------------------------------------

@@ -82,6 +82,7 @@ WorldOptions WorldOptions::FromParams(const ParamSet& p) {
   o.joint_limits = p.Bool("joint_limits", o.joint_limits);
   o.box_hull_fillers = p.Bool("box_hull_fillers", o.box_hull_fillers);
   o.residual_threshold = p.Double("residual_threshold", o.residual_threshold, 0.0, 1.0);
+  o.free_motion = p.Bool("free_motion", o.free_motion);
   p.RejectUnknown();
   return o;
 }
@@ -112,6 +113,7 @@ void World::Impl::SetUpDynamics() {
     auto cell_world = std::make_unique<CellDynamicsWorld>(&dispatcher, &broadphase, &solver,
                                                           &config, options.contact_islands);
     cell_world->normals_follow_bodies = options.contact_normals_follow_bodies;
+    cell_world->after_narrow_phase = [this] { DecideFreeMotion(); };
     world = std::move(cell_world);
   }
   btMultiBodyDynamicsWorld& w = *world;
@@ -197,8 +199,11 @@ void World::Impl::ConfigureBody(btCollisionObject* o, double friction) {
   o->setRestitution(0.0);
   o->setRollingFriction(0.0);
   o->setSpinningFriction(0.0);
-  if (options.friction_anchors)
-    o->setCollisionFlags(o->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
+  // No friction anchors between the parts, the table and the box (a pair has them when either
+  // body asks): each anchored point's drift correction (friction_erp) pulled its body back to
+  // where that point first touched, and a resting part's points, first touched at different
+  // moments, disagreed; every replaced point kicked the part to 0.03-0.07 rad/s, so it never
+  // stayed under the sleeping threshold for 2 s. The robot's links ask (robot_build.cc).
 }
 
 // Pieces in P, shape frame S.

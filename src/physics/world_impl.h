@@ -19,6 +19,7 @@
 #include "common/error.h"
 #include "geometry/prism.h"
 #include "physics/bullet_convert.h"
+#include "physics/joint_drive.h"
 #include "physics/world.h"
 
 namespace kittwin::physics {
@@ -71,12 +72,16 @@ struct World::Impl {
   std::vector<int> dof_link;  // World joint j -> index into links
   std::vector<int> arm_dofs, gripper_dofs;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
-  std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;  // per World joint
+  std::vector<std::unique_ptr<JointDrive>> motors;  // per World joint
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
   std::vector<btMultiBodyJointLimitConstraint*> dof_limit;  // per World joint, may be null
   btAlignedObjectArray<btQuaternion> scratch_q;
   btAlignedObjectArray<btVector3> scratch_m;
   int64_t steps = 0;
+  // Free motion (world.cc): this step's robot touches nothing, so the drives move it.
+  bool robot_free = false;
+  int64_t free_steps = 0;
+  std::vector<double> q_before, qd_before;  // per World joint, at the start of the step
 
   ~Impl() {
     if (!world) return;
@@ -102,6 +107,11 @@ struct World::Impl {
   void SetUpMultiBody(const Pose& X_WR);
   void AddColliders();
   void AddDrives();
+
+  // ---- Free motion (world.cc) -------------------------------------------------------------------
+  bool RobotTouchesAnything() const;
+  void DecideFreeMotion();  // after the narrow phase: drives solved or not
+  void MoveRobotFreely();   // after the step: each joint by its drive's law
 
   // ---- State ------------------------------------------------------------------------------
   void UpdateKinematics() {

@@ -314,5 +314,108 @@ TEST_F(WorldTest, SimulatedArmForwardKinematicsMatchesTheDhModel) {
   EXPECT_EQ(bodies.size() - robot, 2 + s.parts.size());
 }
 
+// A part at rest in its pocket falls asleep: Bullet zeroes a sleeping body's velocities. With
+// torsional friction on every contact (physics.torsion_robot_only false) the pockets' many
+// contact points fed the solver's residual into turning about the vertical.
+// A part at rest in its pocket falls asleep (Bullet zeroes a sleeping body's velocities), so the
+// solver leaves it alone until something reaches it.
+TEST_F(WorldTest, EveryPartAtRestInItsPocketFallsAsleep) {
+  const scene::Scene& s = S();
+  for (int k = 0; k < static_cast<int>(s.box.pockets.size()); ++k) {
+    const int i = s.box.pockets[k].part;
+    scene::Layout layout = ParkedLayout(s, BoxPose(s));
+    Pose X_HP = s.box.pockets[k].X_HP;
+    X_HP.translation().z() = 0.0;
+    layout.X_WP[i] = layout.X_WB * s.box.pockets[k].X_BH *
+                     PoseFromXyzRpy(0.001, -0.0005, 0.003, 0, 0, 0.02) * X_HP;
+    WorldOptions o;
+    o.only_parts = {i};
+    World w(s, layout, nullptr, nullptr, o);
+    w.StepFor(8.0);
+    EXPECT_EQ(w.TruePartVelocity(i).norm(), 0.0) << s.parts[i].name << " still awake after 8 s";
+    EXPECT_EQ(w.TruePartAngularVelocity(i).norm(), 0.0) << s.parts[i].name;
+  }
+}
+
+// The robot, its arm on a smooth joint motion and its fingers held, touches nothing: the drives'
+// law in closed form moves it where the solved servo rows take it, step by step.
+TEST_F(WorldTest, FreeMotionMovesTheRobotWhereTheSolvedDrivesDo) {
+  const scene::Scene& s = S();
+  const robot::RobotModel arm = robot::LoadUrdf(Asset("ur10.urdf"));
+  const robot::RobotModel gripper = robot::LoadUrdf(Asset("robotiq_3f.urdf"));
+  const robot::JointVector q0 =
+      (robot::JointVector() << 0.3, -1.2, 1.0, -1.4, -1.57, 0.2).finished();
+  WorldOptions free_options, solved_options;
+  solved_options.free_motion = false;
+  World free(s, ParkedLayout(s, BoxPose(s)), &arm, &gripper, free_options);
+  World solved(s, ParkedLayout(s, BoxPose(s)), &arm, &gripper, solved_options);
+  std::vector<double> q_hold;  // mid-range: the gripper's servo targets stay in range
+  for (int j : free.gripper_joints())
+    q_hold.push_back(0.5 * (free.joint(j).lower + free.joint(j).upper));
+  for (World* w : {&free, &solved}) {
+    for (int i = 0; i < 6; ++i) w->ResetJointPosition(w->arm_joints()[i], q0[i]);
+    for (size_t g = 0; g < q_hold.size(); ++g) w->ResetJointPosition(w->gripper_joints()[g], q_hold[g]);
+  }
+  const double dt = free.options().step_s;
+  auto offset = [](double t) { return 0.15 * (1 - std::cos(M_PI * t)); };  // 0.3 rad out and back
+  double worst = 0.0;
+  for (int n = 0; n < 480; ++n) {
+    const double t = n * dt;
+    for (World* w : {&free, &solved}) {
+      for (int i = 0; i < 6; ++i)
+        w->SetJointMotor(w->arm_joints()[i], q0[i] + offset(t), (offset(t + dt) - offset(t)) / dt,
+                         0.5, 1.0, 300.0);
+      for (size_t g = 0; g < q_hold.size(); ++g)
+        w->SetJointMotor(w->gripper_joints()[g], q_hold[g], 0.0, 0.3, 1.0, 10.0);
+      w->Step();
+    }
+    for (int j = 0; j < free.num_joints(); ++j)
+      worst = std::max(worst, std::abs(free.JointPosition(j) - solved.JointPosition(j)));
+  }
+  std::printf("free motion against the solved drives over 2 s: worst joint %.3g rad, %lld free steps\n",
+              worst, static_cast<long long>(free.free_motion_steps()));
+  EXPECT_EQ(free.free_motion_steps(), 480);
+  EXPECT_EQ(solved.free_motion_steps(), 0);
+  EXPECT_LT(worst, 2e-4);
+}
+
+// Where a finger meets the table, the solver has the step: the table stops the finger and the
+// drive's torque cap decides, never the free motion's law (which would pass through it).
+TEST_F(WorldTest, ARobotLinkThatTouchesSomethingIsSolvedNotMovedFreely) {
+  const scene::Scene& s = S();
+  const robot::RobotModel arm = robot::LoadUrdf(Asset("ur10.urdf"));
+  const robot::RobotModel gripper = robot::LoadUrdf(Asset("robotiq_3f.urdf"));
+  World w(s, ParkedLayout(s, BoxPose(s)), &arm, &gripper, WorldOptions{});
+  const robot::Ur10Kinematics kin;
+  const int tool = w.FindLink("tool_point");
+  const Pose X_FT = w.LinkPose(w.FindLink("flange")).inverse() * w.LinkPose(tool);
+  robot::JointVector q = (robot::JointVector() << 0.0, -1.4, 1.6, -1.77, -1.57, 0.0).finished();
+  const double dt = w.options().step_s;
+  int64_t touching_steps = 0, touching_free = 0;
+  double lowest_link_z = 1e9;
+  for (int n = 0; n < 720; ++n) {  // the tool point from 0.25 m to -0.05 m over the table in 3 s
+    const double z = 0.25 - 0.30 * std::min(1.0, n / 600.0);
+    const Pose X_BT = s.X_WR.inverse() * PoseFromXyzRpy(0.7, 0.3, z, M_PI, 0, 0);
+    if (auto qn = kin.InverseNearestTool(X_BT, X_FT, q)) q = *qn;
+    for (int i = 0; i < 6; ++i) w.SetJointMotor(w.arm_joints()[i], q[i], 0.0, 0.5, 1.0, 20.0);
+    for (int j : w.gripper_joints()) w.SetJointMotor(j, 0.0, 0.0, 0.3, 1.0, 10.0);
+    bool touching = false;
+    for (int l = 0; l < w.num_links(); ++l) touching = touching || w.LinkTouches(l, -2, 0.0);
+    const int64_t before = w.free_motion_steps();
+    w.Step();
+    if (touching) {
+      ++touching_steps;
+      touching_free += w.free_motion_steps() - before;
+    }
+    for (int l = 0; l < w.num_links(); ++l) lowest_link_z = std::min(lowest_link_z, w.LinkPose(l).translation().z());
+  }
+  std::printf("pressing on the table: %lld steps touching, %lld of them free; %lld free in all\n",
+              static_cast<long long>(touching_steps), static_cast<long long>(touching_free),
+              static_cast<long long>(w.free_motion_steps()));
+  EXPECT_GT(touching_steps, 50);
+  EXPECT_EQ(touching_free, 0);
+  EXPECT_GT(w.free_motion_steps(), 100);  // the way down, in free space
+}
+
 }  // namespace
 }  // namespace kittwin::physics
