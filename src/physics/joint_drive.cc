@@ -1,5 +1,7 @@
 #include "physics/joint_drive.h"
 
+#include <cmath>
+
 namespace kittwin::physics {
 
 void JointDrive::Aim(double q_target, double qd_target, double kp, double kd,
@@ -18,10 +20,13 @@ double JointDrive::FreeVelocity(double q, double qd, double step_s) const {
   return kp_ * (q_target_ - q) / step_s + qd + kd_ * (qd_target_ - qd);
 }
 
-void JointDrive::createConstraintRows(btMultiBodyConstraintArray& rows,
+void JointLimit::createConstraintRows(btMultiBodyConstraintArray& rows,
                                       btMultiBodyJacobianData& data,
                                       const btContactSolverInfo& info) {
-  if (solved_) btMultiBodyJointMotor::createConstraintRows(rows, data, info);
+  const double q = m_bodyA->getJointPos(m_linkA), qd = m_bodyA->getJointVel(m_linkA);
+  const double reach = 2.0 * std::abs(qd) * info.m_timeStep + 0.01;
+  if (q - getLowerBound() > reach && getUpperBound() - q > reach) return;
+  btMultiBodyJointLimitConstraint::createConstraintRows(rows, data, info);
 }
 
 }  // namespace kittwin::physics

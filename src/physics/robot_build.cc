@@ -239,7 +239,7 @@ void World::Impl::AddDrives() {
     // Each limit costs two solver rows every step; the gripper's servo targets stay in range.
     if (options.joint_limits && l.joint->type != robot::Joint::Type::kContinuous && range > 0 &&
         range < 2 * M_PI - 1e-6) {
-      auto lim = std::make_unique<btMultiBodyJointLimitConstraint>(mb, l.mb_link, l.joint->lower,
+      auto lim = std::make_unique<JointLimit>(mb, l.mb_link, l.joint->lower,
                                                                    l.joint->upper);
       world->addMultiBodyConstraint(lim.get());
       dof_limit.resize(j + 1, nullptr);

@@ -40,7 +40,9 @@ bool World::Impl::RobotTouchesAnything() const {
 }
 
 // Called between the narrow phase and the solver. A robot that touches nothing has no row but
-// its drives', and those the drives' law solves exactly: the solver is left the parts alone.
+// its drives' and its limits', and the drives' law solves those exactly: the drives leave the
+// solver. The limits stay (JointLimit: rows only near a bound): taken out of free steps as well,
+// they changed the grasp tests' carry slip from under 1 to 1.6-5.8 degrees.
 void World::Impl::DecideFreeMotion() {
   if (!mb) return;
   robot_free = options.free_motion && !RobotTouchesAnything();
@@ -57,7 +59,7 @@ void World::Impl::MoveRobotFreely() {
     const RobotLink& l = links[dof_link[j]];
     double qd = motors[j]->FreeVelocity(q_before[j], qd_before[j], dt);
     double q = q_before[j] + qd * dt;
-    if (const btMultiBodyJointLimitConstraint* lim = dof_limit[j]) {
+    if (const JointLimit* lim = dof_limit[j]) {
       const double lo = lim->getLowerBound(), hi = lim->getUpperBound();
       if (q < lo || q > hi) {
         q = std::clamp(q, lo, hi);
@@ -159,7 +161,7 @@ void World::SetJointMotor(int j, double q_target, double qd_target, double kp, d
 }
 
 void World::SetJointLimits(int j, double lower, double upper) {
-  btMultiBodyJointLimitConstraint* lim = impl_->dof_limit.at(j);
+  JointLimit* lim = impl_->dof_limit.at(j);
   if (!lim) return;
   const robot::Joint& jt = joint(j);
   if (lower > upper) {

@@ -73,8 +73,8 @@ struct World::Impl {
   std::vector<int> arm_dofs, gripper_dofs;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::vector<std::unique_ptr<JointDrive>> motors;  // per World joint
-  std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
-  std::vector<btMultiBodyJointLimitConstraint*> dof_limit;  // per World joint, may be null
+  std::vector<std::unique_ptr<JointLimit>> limits;
+  std::vector<JointLimit*> dof_limit;  // per World joint, may be null
   btAlignedObjectArray<btQuaternion> scratch_q;
   btAlignedObjectArray<btVector3> scratch_m;
   int64_t steps = 0;
