@@ -6,6 +6,8 @@
 #include <set>
 #include <sstream>
 
+#include "bench/paper_figures.h"
+#include "bench/summary.h"
 #include "common/error.h"
 #include "common/file_io.h"
 
@@ -47,6 +49,29 @@ std::string Overlap(const ojson& ra, const ojson& rb) {
   return overlap ? "overlap" : "differ";
 }
 
+// k of n as a rate object (success, attempts, rate, wilson95), as summary.json writes them.
+ojson RateObject(int k, int n) {
+  const Interval w = Wilson(k, n);
+  return {{"success", k}, {"attempts", n}, {"rate", n > 0 ? double(k) / n : 0.0},
+          {"wilson95", {w.lo, w.hi}}};
+}
+
+std::string PaperCell(const PaperCount& c) { return Cell(RateObject(c.success, c.attempts)); }
+
+// summary.json's rate `key`; matching ({correct, total}) given its interval here.
+ojson Rate(const ojson& summary, const std::string& key) {
+  if (!summary.contains(key)) return ojson();
+  const ojson& r = summary[key];
+  if (key == "matching") return RateObject(r.value("correct", 0), r.value("total", 0));
+  return r;
+}
+
+bool PaperSet(const ojson& summary) {
+  std::vector<std::string> names;
+  for (const auto& [k, v] : summary["per_part"].items()) names.push_back(k);
+  return IsPaperPartSet(names);
+}
+
 const ojson& At(const ojson& j, const std::string& key) {
   static const ojson kNull;
   return j.contains(key) ? j[key] : kNull;
@@ -56,25 +81,40 @@ const ojson& At(const ojson& j, const std::string& key) {
 
 std::string CompareRuns(const std::filesystem::path& a, const std::filesystem::path& b) {
   const ojson A = ReadSummary(a), B = ReadSummary(b);
+  // The real cell's column, where both runs are on the paper's parts.
+  const bool paper = PaperSet(A) && PaperSet(B);
+  auto real = [&](const std::string& cell) { return paper ? " " + cell + " |" : std::string(); };
   std::ostringstream s;
   s << "# " << a.string() << " vs " << b.string() << "\n\n"
-    << "| | A | B | 95% intervals |\n|---|---|---|---|\n"
-    << "| scene | " << A.value("scene_name", "") << " | " << B.value("scene_name", "") << " | |\n"
-    << "| strategy | " << A.value("strategy", "") << " | " << B.value("strategy", "") << " | |\n"
+    << "| | A | B | 95% intervals |" << real("real cell (paper)") << "\n|---|---|---|---|"
+    << (paper ? "---|" : "") << "\n"
+    << "| scene | " << A.value("scene_name", "") << " | " << B.value("scene_name", "") << " | |"
+    << real("-") << "\n"
+    << "| strategy | " << A.value("strategy", "") << " | " << B.value("strategy", "") << " | |"
+    << real("-") << "\n"
     << "| iterations | " << A.value("iterations", 0) << " | " << B.value("iterations", 0)
-    << " | |\n";
-  for (const char* k : {"overall", "grasp_place", "overall_at_end"}) {
-    s << "| " << k << " | " << Cell(At(A, k)) << " | " << Cell(At(B, k)) << " | "
-      << Overlap(At(A, k), At(B, k)) << " |\n";
+    << " | |" << real("50") << "\n";
+  const std::pair<const char*, std::string> rows[] = {
+      {"matching", PaperCell(kPaperMatching)},
+      {"overall", PaperCell(kPaperOverall)},
+      {"grasp_place", PaperCell(kPaperGraspPlace)},
+      {"overall_at_end", "-"}};
+  for (const auto& [k, paper_cell] : rows) {
+    const ojson ra = Rate(A, k), rb = Rate(B, k);
+    s << "| " << k << " | " << Cell(ra) << " | " << Cell(rb) << " | " << Overlap(ra, rb) << " |"
+      << real(paper_cell) << "\n";
   }
   s << "| planner failures | " << A.value("planner_failures", 0) << " | "
-    << B.value("planner_failures", 0) << " | |\n";
+    << B.value("planner_failures", 0) << " | |"
+    << real(std::to_string(kPaperPlannerFailures) + " of " +
+            std::to_string(kPaperMatching.attempts))
+    << "\n";
   std::set<std::string> causes;
   for (const ojson* j : {&A, &B})
     for (const auto& [k, v] : At(*j, "failures").items()) causes.insert(k);
   for (const auto& c : causes) {
     s << "| failures: " << c << " | " << At(At(A, "failures"), c).dump() << " | "
-      << At(At(B, "failures"), c).dump() << " | |\n";
+      << At(At(B, "failures"), c).dump() << " | |" << real("-") << "\n";
   }
   s << "\n## Per part (success, planner failures left out)\n\n"
     << "| part | A | B | 95% intervals |\n|---|---|---|---|\n";

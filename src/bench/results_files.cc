@@ -9,6 +9,7 @@
 #include <tuple>
 #include <vector>
 
+#include "bench/paper_figures.h"
 #include "bench/svg_plot.h"
 #include "common/file_io.h"
 
@@ -42,12 +43,6 @@ std::string Pair(const std::vector<double>& v, int k) {
 
 // The paper's experiment (section 4, Tables 1-3): object No.k is the scene's part k-1 when the
 // scene has the paper's seven parts.
-struct PaperPart {
-  int mismatches, angle, position;
-};
-constexpr PaperPart kPaperParts[7] = {{1, 0, 5}, {9, 0, 8}, {0, 0, 0}, {0, 2, 5},
-                                      {5, 0, 4}, {0, 2, 6}, {1, 5, 13}};
-
 // A failed attempt's note without what differs between attempts of the same kind: "planner at
 // descend_object: collision at step 5/9 (44% of the line) [object_2 x gripper]" becomes
 // ("planner at descend_object", "[object_k x gripper]").
@@ -103,7 +98,7 @@ std::string AttemptsCsv(const RunLog& log) {
 
 std::string ReportMarkdown(const RunInfo& info, const RunLog& log, const ojson& sm) {
   std::ostringstream s;
-  const bool paper_set = info.part_names.size() == 7;
+  const bool paper_set = IsPaperPartSet(info.part_names);
   const auto& parts = info.part_names;
   const ojson& pp = sm["per_part"];
   s << "# kittwin benchmark: " << info.scene_name << "\n\n"
@@ -120,9 +115,10 @@ std::string ReportMarkdown(const RunInfo& info, const RunLog& log, const ojson& 
   const int correct = sm["matching"]["correct"], total = sm["matching"]["total"];
   s << "## Table 1: matching\n\n"
     << "| | twin | paper |\n|---|---|---|\n"
-    << "| correct matches | " << correct << " | 334 |\n"
-    << "| wrong matches | " << total - correct << " | 16 |\n"
-    << "| total | " << total << " | 350 |\n"
+    << "| correct matches | " << correct << " | " << kPaperMatching.success << " |\n"
+    << "| wrong matches | " << total - correct << " | "
+    << kPaperMatching.attempts - kPaperMatching.success << " |\n"
+    << "| total | " << total << " | " << kPaperMatching.attempts << " |\n"
     << "| rate (%) | " << Pct(sm["matching"]["rate"].get<double>()) << " | 95.43 |\n\n"
     << "Wrong matches by part:\n\n| part | twin | paper |\n|---|---|---|\n";
   for (size_t i = 0; i < parts.size(); ++i) {
@@ -140,12 +136,15 @@ std::string ReportMarkdown(const RunInfo& info, const RunLog& log, const ojson& 
        "success / attempts | paper rate (%) |\n|---|---|---|---|---|---|\n"
     << "| match, grasp, place | " << ov["success"].get<int>() << " / " << ov["attempts"].get<int>()
     << " | " << Pct(ov["rate"].get<double>()) << " | " << Pct(ov["wilson95"][0].get<double>())
-    << "-" << Pct(ov["wilson95"][1].get<double>()) << " | 212 / 278 | 76.26 |\n"
+    << "-" << Pct(ov["wilson95"][1].get<double>()) << " | " << kPaperOverall.success << " / "
+    << kPaperOverall.attempts << " | 76.26 |\n"
     << "| grasp, place | " << gp["success"].get<int>() << " / " << gp["attempts"].get<int>()
     << " | " << Pct(gp["rate"].get<double>()) << " | " << Pct(gp["wilson95"][0].get<double>())
-    << "-" << Pct(gp["wilson95"][1].get<double>()) << " | 212 / 262 | 80.92 |\n\n"
+    << "-" << Pct(gp["wilson95"][1].get<double>()) << " | " << kPaperGraspPlace.success << " / "
+    << kPaperGraspPlace.attempts << " | 80.92 |\n\n"
     << "Planner failures: twin " << sm["planner_failures"].get<int>() << " of "
-    << sm["attempts"].get<int>() << ", paper 72 of 350.\n\n";
+    << sm["attempts"].get<int>() << ", paper " << kPaperPlannerFailures << " of "
+    << kPaperMatching.attempts << ".\n\n";
   if (sm.contains("overall_at_end")) {
     const ojson& end = sm["overall_at_end"];
     s << "At the end of each iteration (the twin only; the paper scores each attempt as it ends): "

@@ -54,6 +54,36 @@ TEST(CompareTest, PutsTwoRunsSideBySideWithTheirIntervals) {
   EXPECT_EQ(md, CompareRuns(a, b));  // deterministic
 }
 
+// A run on the paper's parts (No.1-No.7): its summary.json with the synthetic parts renamed.
+fs::path AsPaperParts(const fs::path& run, const std::string& name) {
+  auto s = nlohmann::json::parse(ReadTextFile(run / "summary.json"));
+  nlohmann::json per_part;
+  int k = 1;
+  for (const auto& p : testing::SyntheticParts()) per_part["No." + std::to_string(k++)] = s["per_part"][p];
+  s["per_part"] = per_part;
+  const fs::path d = run.parent_path() / (run.filename().string() + name);
+  fs::create_directories(d);
+  WriteFileAtomic(d / "summary.json", s.dump());
+  return d;
+}
+
+TEST(CompareTest, TheRealCellsColumnOnlyForThePapersParts) {
+  const fs::path a = MakeRun("d", 3, 4), b = MakeRun("e", 5, 4);
+  EXPECT_EQ(CompareRuns(a, b).find("real cell"), std::string::npos);
+  const fs::path pa = AsPaperParts(a, "_paper"), pb = AsPaperParts(b, "_paper");
+  const std::string md = CompareRuns(pa, pb);
+  EXPECT_NE(md.find("| real cell (paper) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 334/350 = 95.4 % ("), std::string::npos) << md;   // Table 1
+  EXPECT_NE(md.find("| 212/278 = 76.3 % ("), std::string::npos) << md;   // Table 2, overall
+  EXPECT_NE(md.find("| 212/262 = 80.9 % ("), std::string::npos) << md;   // grasp + place
+  EXPECT_NE(md.find("| 72 of 350 |"), std::string::npos) << md;
+  // The twin's matching, with its interval, beside the paper's.
+  const auto s = nlohmann::json::parse(ReadTextFile(pa / "summary.json"));
+  const std::string matching = std::to_string(s["matching"]["correct"].get<int>()) + "/" +
+                               std::to_string(s["matching"]["total"].get<int>()) + " = ";
+  EXPECT_NE(md.find("| matching | " + matching), std::string::npos) << md;
+}
+
 TEST(CompareTest, ADirectoryWithoutASummaryIsBadInput) {
   const fs::path a = MakeRun("c", 3, 2);
   const fs::path none = fs::temp_directory_path() / "kittwin_compare_none";

@@ -16,7 +16,7 @@ RunInfo Info() {
   info.seed = 5;
   info.strategy = "paper";
   info.iterations = 1;
-  info.part_names = {"n1", "n2", "n3", "n4", "n5", "n6", "n7"};
+  info.part_names = {"No.1", "No.2", "No.3", "No.4", "No.5", "No.6", "No.7"};  // the paper's
   return info;
 }
 
@@ -33,7 +33,7 @@ RunLog Log() {
     AttemptRecord a;
     a.part = p;
     a.order = p;
-    a.part_name = "n" + std::to_string(p + 1);
+    a.part_name = "No." + std::to_string(p + 1);
     a.match_correct = p != 1;
     a.cause = p == 1 ? FailureCause::kMismatch : p == 6 ? FailureCause::kPosition : FailureCause::kNone;
     a.position_error_m = 0.001 * p;
@@ -50,14 +50,26 @@ TEST(ResultsFiles, ReportHasThePapersTablesBesideTheTwins) {
   const std::string md = ReportMarkdown(Info(), log, sm);
   EXPECT_NE(md.find("## Table 1: matching"), std::string::npos);
   EXPECT_NE(md.find("| correct matches | 6 | 334 |"), std::string::npos);
-  EXPECT_NE(md.find("| n2 | 1 | 9 |"), std::string::npos);  // paper: 9 mismatches on No.2
+  EXPECT_NE(md.find("| No.2 | 1 | 9 |"), std::string::npos);  // paper: 9 mismatches on No.2
   EXPECT_NE(md.find("| match, grasp, place | 5 / 7 | 71.43 |"), std::string::npos);
   EXPECT_NE(md.find("212 / 278 | 76.26"), std::string::npos);
   EXPECT_NE(md.find("212 / 262 | 80.92"), std::string::npos);
-  EXPECT_NE(md.find("| n7 | 1 | 13 | 0 | 5 |"), std::string::npos);  // Table 3, No.7
+  EXPECT_NE(md.find("| No.7 | 1 | 13 | 0 | 5 |"), std::string::npos);  // Table 3, No.7
   EXPECT_NE(md.find("| total | 1 | 41 | 0 | 9 |"), std::string::npos);
   EXPECT_NE(md.find("](pictures/iteration_0/overview.png)"), std::string::npos);
   EXPECT_NE(md.find("plots/per_part_success.svg"), std::string::npos);
+}
+
+// Seven parts that are not the paper's get no paper column per part: its No.k is not theirs.
+TEST(ResultsFiles, OtherPartsGetNoPaperFiguresPerPart) {
+  RunInfo info = Info();
+  RunLog log = Log();
+  for (int p = 0; p < 7; ++p) info.part_names[p] = "n" + std::to_string(p + 1);
+  for (auto& a : log.attempts) a.part_name = "n" + std::to_string(a.part + 1);
+  const std::string md = ReportMarkdown(info, log, Summarize(info, log));
+  EXPECT_NE(md.find("| n2 | 1 | - |"), std::string::npos) << md;
+  EXPECT_EQ(md.find("| n2 | 1 | 9 |"), std::string::npos) << md;
+  EXPECT_EQ(md.find("The paper's object No.k"), std::string::npos) << md;
 }
 
 // The failed attempts grouped by cause, the task's stage and what the planner met, most first,
