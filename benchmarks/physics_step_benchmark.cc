@@ -1,5 +1,6 @@
 // Cost of one physics step of the cell (all parts, box, table, UR10 + gripper) at rest and while
-// the gripper squeezes a part, and the real-time factor while carrying a part at 1 m/s.
+// the gripper squeezes a part, and the real-time factor while carrying a part at 1 m/s and while
+// the empty hand moves through free space (physics.free_motion on: argument 1, off: 0).
 // Uses scenes/paper_cell.yaml when present, else the physics tests' own three-part scene.
 #include <benchmark/benchmark.h>
 
@@ -29,9 +30,10 @@ scene::Layout BenchLayout() {
   return scene::SampleLayout(s, rng);
 }
 
-std::unique_ptr<sim::SimCell> MakeCell(bool all_parts) {
+std::unique_ptr<sim::SimCell> MakeCell(bool all_parts, bool free_motion = true) {
   const scene::Scene& s = Scene();
   physics::WorldOptions o = physics::WorldOptions::FromParams(s.physics);
+  o.free_motion = free_motion;
   if (!all_parts) o.only_parts = {0};
   return std::make_unique<sim::SimCell>(s, BenchLayout(), sim::testing::ArmModel(),
                                             sim::testing::GripperModel(), o);
@@ -116,6 +118,41 @@ void BM_RealTimeFactorCarrying(benchmark::State& state) {
   state.counters["real_time_factor"] = sim_s / wall_s;
 }
 BENCHMARK(BM_RealTimeFactorCarrying)->Unit(benchmark::kMillisecond)->Iterations(6);
+
+// Simulated seconds per wall second while the open hand goes 50 cm over the parts at 1 m/s (and
+// back), 0.3 m above the table: the robot touches nothing.
+void BM_RealTimeFactorFreeMotion(benchmark::State& state) {
+  Grasp g;
+  g.cell = MakeCell(true, state.range(0) != 0);
+  g.X_WR = g.cell->world().LinkPose(0);
+  const scene::Scene& s = Scene();
+  const Pose X_start = DownTool(Eigen::Vector3d(0.6, -0.25, s.table_top_z() + 0.3), 0.0);
+  std::optional<robot::JointVector> q = g.kin.InverseNearestTool(
+      g.X_WR.inverse() * X_start, g.X_FT, sim::DefaultHomeConfiguration());
+  if (!q) {
+    state.SkipWithError("no IK for the start pose");
+    return;
+  }
+  g.cell->arm().ResetTo(*q);
+  g.cell->clock().Sleep(3.0);  // the parts settle and fall asleep
+  double sim_s = 0.0, wall_s = 0.0;
+  int leg = 0;
+  const int64_t free0 = g.cell->world().free_motion_steps(), steps0 = g.cell->world().step_count();
+  for (auto _ : state) {
+    Pose X1 = X_start;
+    X1.translation().y() += (leg++ % 2 == 0) ? 0.5 : 0.0;
+    const double t0 = g.cell->clock().Now();
+    const auto w0 = std::chrono::steady_clock::now();
+    g.MoveTo(X1, 1.0, 4.0);
+    wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+    sim_s += g.cell->clock().Now() - t0;
+  }
+  state.counters["real_time_factor"] = sim_s / wall_s;
+  state.counters["free_step_share"] =
+      double(g.cell->world().free_motion_steps() - free0) /
+      double(std::max<int64_t>(1, g.cell->world().step_count() - steps0));
+}
+BENCHMARK(BM_RealTimeFactorFreeMotion)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(6);
 
 }  // namespace
 }  // namespace kittwin

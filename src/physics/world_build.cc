@@ -75,6 +75,7 @@ WorldOptions WorldOptions::FromParams(const ParamSet& p) {
   o.box_friction = p.Double("box_friction", o.box_friction, 0.0, 5.0);
   o.robot_friction = p.Double("robot_friction", o.robot_friction, 0.0, 5.0);
   o.friction_anchors = p.Bool("friction_anchors", o.friction_anchors);
+  o.part_friction_anchors = p.Bool("part_friction_anchors", o.part_friction_anchors);
   o.allow_sleep = p.Bool("allow_sleep", o.allow_sleep);
   o.contact_islands = p.Bool("contact_islands", o.contact_islands);
   o.contact_normals_follow_bodies =
@@ -199,11 +200,14 @@ void World::Impl::ConfigureBody(btCollisionObject* o, double friction) {
   o->setRestitution(0.0);
   o->setRollingFriction(0.0);
   o->setSpinningFriction(0.0);
-  // No friction anchors between the parts, the table and the box (a pair has them when either
-  // body asks): each anchored point's drift correction (friction_erp) pulled its body back to
-  // where that point first touched, and a resting part's points, first touched at different
-  // moments, disagreed; every replaced point kicked the part to 0.03-0.07 rad/s, so it never
-  // stayed under the sleeping threshold for 2 s. The robot's links ask (robot_build.cc).
+  // Friction anchors between the parts, the table and the box only with part_friction_anchors
+  // (a pair has them when either body asks; the robot's links always ask, robot_build.cc). Each
+  // anchored point's drift correction (friction_erp) pulls its body back to where that point
+  // first touched, and a resting part's points, first touched at different moments, disagree:
+  // every replaced point kicks the part to 0.03-0.07 rad/s, so No.3 and No.4 never stay under the
+  // sleeping threshold for 2 s in their pockets (world_test).
+  if (options.friction_anchors && options.part_friction_anchors)
+    o->setCollisionFlags(o->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
 }
 
 // Pieces in P, shape frame S.

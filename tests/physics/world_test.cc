@@ -317,9 +317,10 @@ TEST_F(WorldTest, SimulatedArmForwardKinematicsMatchesTheDhModel) {
 // A part at rest in its pocket falls asleep: Bullet zeroes a sleeping body's velocities. With
 // torsional friction on every contact (physics.torsion_robot_only false) the pockets' many
 // contact points fed the solver's residual into turning about the vertical.
-// A part at rest in its pocket falls asleep (Bullet zeroes a sleeping body's velocities), so the
-// solver leaves it alone until something reaches it.
-TEST_F(WorldTest, EveryPartAtRestInItsPocketFallsAsleep) {
+// Without friction anchors between part and box, a part at rest in its pocket falls asleep
+// (Bullet zeroes a sleeping body's velocities), so the solver leaves it alone until something
+// reaches it. With them (the default), the anchors' drift corrections keep some awake: printed.
+TEST_F(WorldTest, WithoutPartAnchorsEveryPartAtRestInItsPocketFallsAsleep) {
   const scene::Scene& s = S();
   for (int k = 0; k < static_cast<int>(s.box.pockets.size()); ++k) {
     const int i = s.box.pockets[k].part;
@@ -328,12 +329,18 @@ TEST_F(WorldTest, EveryPartAtRestInItsPocketFallsAsleep) {
     X_HP.translation().z() = 0.0;
     layout.X_WP[i] = layout.X_WB * s.box.pockets[k].X_BH *
                      PoseFromXyzRpy(0.001, -0.0005, 0.003, 0, 0, 0.02) * X_HP;
-    WorldOptions o;
-    o.only_parts = {i};
-    World w(s, layout, nullptr, nullptr, o);
-    w.StepFor(8.0);
-    EXPECT_EQ(w.TruePartVelocity(i).norm(), 0.0) << s.parts[i].name << " still awake after 8 s";
-    EXPECT_EQ(w.TruePartAngularVelocity(i).norm(), 0.0) << s.parts[i].name;
+    for (const bool anchors : {false, true}) {
+      WorldOptions o;
+      o.only_parts = {i};
+      o.part_friction_anchors = anchors;
+      World w(s, layout, nullptr, nullptr, o);
+      w.StepFor(8.0);
+      const bool asleep =
+          w.TruePartVelocity(i).norm() == 0.0 && w.TruePartAngularVelocity(i).norm() == 0.0;
+      if (!anchors) EXPECT_TRUE(asleep) << s.parts[i].name << " still awake after 8 s";
+      if (anchors && !asleep)
+        std::printf("with part anchors %s is awake after 8 s in its pocket\n", s.parts[i].name.c_str());
+    }
   }
 }
 
