@@ -53,6 +53,20 @@ struct Grasp {
   }
 };
 
+// The IK solution for the tool at X_WT nearest the home configuration with every arm frame 0.1 m
+// or more above the table's plane.
+std::optional<robot::JointVector> IkAbove(const Grasp& g, const Pose& X_WT) {
+  std::optional<robot::JointVector> q;
+  for (const auto& sol : g.kin.InverseAllTool(g.X_WR.inverse() * X_WT, g.X_FT)) {
+    bool above = true;
+    for (const Pose& X : g.kin.ForwardAll(sol)) above = above && X.translation().z() > 0.1;
+    if (above && (!q || (sol - sim::DefaultHomeConfiguration()).norm() <
+                            (*q - sim::DefaultHomeConfiguration()).norm()))
+      q = sol;
+  }
+  return q;
+}
+
 // Grasps part 0 from above across its PCA axis and lifts it 20 cm (as sim_gripper_test does).
 Grasp GraspPart0(bool all_parts) {
   Grasp g;
@@ -65,14 +79,7 @@ Grasp GraspPart0(bool all_parts) {
   const double dir = yaw + axes.major_angle_rad + M_PI / 2;
   const Eigen::Vector3d c = X_WP * Eigen::Vector3d(axes.centroid.x(), axes.centroid.y(), 0);
   Pose X_above = DownTool(Eigen::Vector3d(c.x(), c.y(), s.table_top_z() + 0.3), dir);
-  std::optional<robot::JointVector> q;
-  for (const auto& sol : g.kin.InverseAllTool(g.X_WR.inverse() * X_above, g.X_FT)) {
-    bool above = true;
-    for (const Pose& X : g.kin.ForwardAll(sol)) above = above && X.translation().z() > 0.1;
-    if (above && (!q || (sol - sim::DefaultHomeConfiguration()).norm() <
-                            (*q - sim::DefaultHomeConfiguration()).norm()))
-      q = sol;
-  }
+  const std::optional<robot::JointVector> q = IkAbove(g, X_above);
   g.cell->arm().ResetTo(*q);
   g.cell->clock().Sleep(0.2);
   Pose X_grasp = X_above;
@@ -127,8 +134,7 @@ void BM_RealTimeFactorFreeMotion(benchmark::State& state) {
   g.X_WR = g.cell->world().LinkPose(0);
   const scene::Scene& s = Scene();
   const Pose X_start = DownTool(Eigen::Vector3d(0.6, -0.25, s.table_top_z() + 0.3), 0.0);
-  std::optional<robot::JointVector> q = g.kin.InverseNearestTool(
-      g.X_WR.inverse() * X_start, g.X_FT, sim::DefaultHomeConfiguration());
+  const std::optional<robot::JointVector> q = IkAbove(g, X_start);
   if (!q) {
     state.SkipWithError("no IK for the start pose");
     return;
