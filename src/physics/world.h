@@ -46,10 +46,9 @@ struct WorldOptions {
   /// physics.friction_anchors: contact points with the robot keep their friction anchors (Bullet
   /// CF_HAS_FRICTION_ANCHOR: a point inside its friction cone persists).
   bool friction_anchors = true;
-  /// physics.part_friction_anchors: also on the parts, table and box, so on every contact. Off,
-  /// resting parts fall asleep (world_build.cc), but `improved`'s position failures went 4 -> 12
-  /// in 50 iterations (docs/experiments.md, 2026-12-21): kept on until that is understood.
-  bool part_friction_anchors = true;
+  /// physics.part_friction_anchors: also on the parts, table and box, so on every contact. On,
+  /// their drift corrections keep resting parts awake (world_build.cc).
+  bool part_friction_anchors = false;
   bool allow_sleep = true;       // physics.allow_sleep: resting parts deactivate
   /// physics.contact_islands: simulation islands joined by contact points only (Bullet joins
   /// every AABB overlap, which kept resting parts near the arm awake); false = Bullet's islands.

@@ -317,9 +317,9 @@ TEST_F(WorldTest, SimulatedArmForwardKinematicsMatchesTheDhModel) {
 // A part at rest in its pocket falls asleep: Bullet zeroes a sleeping body's velocities. With
 // torsional friction on every contact (physics.torsion_robot_only false) the pockets' many
 // contact points fed the solver's residual into turning about the vertical.
-// Without friction anchors between part and box, a part at rest in its pocket falls asleep
-// (Bullet zeroes a sleeping body's velocities), so the solver leaves it alone until something
-// reaches it. With them (the default), the anchors' drift corrections keep some awake: printed.
+// Without friction anchors between part and box (the default), a part at rest in its pocket
+// falls asleep (Bullet zeroes a sleeping body's velocities), so the solver leaves it alone until
+// something reaches it. With them, the anchors' drift corrections keep some awake: printed.
 TEST_F(WorldTest, WithoutPartAnchorsEveryPartAtRestInItsPocketFallsAsleep) {
   const scene::Scene& s = S();
   for (int k = 0; k < static_cast<int>(s.box.pockets.size()); ++k) {
