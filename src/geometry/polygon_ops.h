@@ -104,6 +104,9 @@ AreaMoments RingMoments(const Ring& ring, const Eigen::Vector2d& origin);
 /// Principal axes of the polygon's area (second moments about the centroid): `major_angle_rad`
 /// is the direction of largest extent; `major_width_m` and `minor_width_m` are the polygon's
 /// extents along the major and minor axes (the minor one is what a gripper closes across).
+/// Its moment sums are its own, not RingMoments': the two orders of summation differ in the last
+/// bits, and the widths `kittwin validate` and `kittwin assets` print (79.9 or 80.0 mm for No.1)
+/// as well as the vision outputs depend on their own order (measured 2026-12-21).
 struct PrincipalAxes {
   Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
   double major_angle_rad = 0.0;

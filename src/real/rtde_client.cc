@@ -76,7 +76,7 @@ rtde::Package RtdeClient::Request(PackageType type, const std::vector<uint8_t>& 
       messages_.push_back(m);
       continue;
     }
-    if (p.type == PackageType::kDataPackage) continue;  // stale data from an earlier session
+    if (p.type == PackageType::kDataPackage) continue;  // stale data from an earlier connection
     if (p.type != type) {
       throw RuntimeFailure(Where() + ": expected a reply of type '" + static_cast<char>(type) +
                            "', got type " + std::to_string(static_cast<int>(p.type)));

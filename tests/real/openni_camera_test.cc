@@ -386,10 +386,10 @@ TEST(OpenniCameraOniTest, DepthIn100MicrometreUnitsComesOutInMm) {
   EXPECT_EQ(FrameOf(cam.Capture().depth_mm), 0);
 }
 
-// An OpenNI2 session of the test's own, outside OpenniCamera.
-struct OpenniSession {
-  OpenniSession() { ok = openni::OpenNI::initialize() == openni::STATUS_OK; }
-  ~OpenniSession() {
+// An OpenNI2 context of the test's own, outside OpenniCamera.
+struct OpenniContext {
+  OpenniContext() { ok = openni::OpenNI::initialize() == openni::STATUS_OK; }
+  ~OpenniContext() {
     if (ok) openni::OpenNI::shutdown();
   }
   bool ok = false;
@@ -411,8 +411,8 @@ TEST(OpenniCameraOniTest, PlaysWhatOpenNIsRecorderWrote) {
   const std::string recorded = dir.File("recorded.oni");
   std::vector<std::vector<uint16_t>> read_while_recording;
   {
-    OpenniSession session;
-    ASSERT_TRUE(session.ok) << openni::OpenNI::getExtendedError();
+    OpenniContext context;
+    ASSERT_TRUE(context.ok) << openni::OpenNI::getExtendedError();
     openni::Device device;
     ASSERT_EQ(device.open(source.c_str()), openni::STATUS_OK) << openni::OpenNI::getExtendedError();
     device.getPlaybackControl()->setRepeatEnabled(false);
