@@ -114,7 +114,8 @@ std::string CompareRuns(const std::filesystem::path& a, const std::filesystem::p
     for (const auto& [k, v] : At(*j, "failures").items()) causes.insert(k);
   for (const auto& c : causes) {
     s << "| failures: " << c << " | " << At(At(A, "failures"), c).dump() << " | "
-      << At(At(B, "failures"), c).dump() << " | |" << real("-") << "\n";
+      << At(At(B, "failures"), c).dump() << " | |"
+      << real(PaperFailures(c) >= 0 ? std::to_string(PaperFailures(c)) : "-") << "\n";
   }
   s << "\n## Per part (success, planner failures left out)\n\n"
     << "| part | A | B | 95% intervals |\n|---|---|---|---|\n";

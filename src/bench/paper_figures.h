@@ -24,6 +24,16 @@ struct PaperPart {
 inline constexpr PaperPart kPaperParts[7] = {{1, 0, 5}, {9, 0, 8}, {0, 0, 0}, {0, 2, 5},
                                              {5, 0, 4}, {0, 2, 6}, {1, 5, 13}};
 
+/// The paper's failures of one cause ("mismatch", "planner", "angle", "position"), -1 when it
+/// gives none.
+inline int PaperFailures(const std::string& cause) {
+  int n = 0;
+  for (const PaperPart& p : kPaperParts)
+    n += cause == "mismatch" ? p.mismatches : cause == "angle" ? p.angle : p.position;
+  if (cause == "planner") return kPaperPlannerFailures;
+  return cause == "mismatch" || cause == "angle" || cause == "position" ? n : -1;
+}
+
 /// True when the names are the paper's parts, No.1 to No.7 in order.
 inline bool IsPaperPartSet(const std::vector<std::string>& names) {
   if (names.size() != 7) return false;

@@ -77,6 +77,15 @@ TEST(CompareTest, TheRealCellsColumnOnlyForThePapersParts) {
   EXPECT_NE(md.find("| 212/278 = 76.3 % ("), std::string::npos) << md;   // Table 2, overall
   EXPECT_NE(md.find("| 212/262 = 80.9 % ("), std::string::npos) << md;   // grasp + place
   EXPECT_NE(md.find("| 72 of 350 |"), std::string::npos) << md;
+  for (const char* row : {"position", "angle", "mismatch"}) {  // Tables 1 and 3: 41, 9, 16
+    const size_t at = md.find(std::string("| failures: ") + row + " |");
+    ASSERT_NE(at, std::string::npos) << row << "\n" << md;
+    const std::string line = md.substr(at, md.find('\n', at) - at);
+    const std::string want = row == std::string("position") ? "| 41 |"
+                             : row == std::string("angle")  ? "| 9 |"
+                                                            : "| 16 |";
+    EXPECT_NE(line.find(want), std::string::npos) << line;
+  }
   // The twin's matching, with its interval, beside the paper's.
   const auto s = nlohmann::json::parse(ReadTextFile(pa / "summary.json"));
   const std::string matching = std::to_string(s["matching"]["correct"].get<int>()) + "/" +
