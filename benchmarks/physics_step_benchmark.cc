@@ -107,10 +107,9 @@ void BM_StepCellHoldingAPart(benchmark::State& state) {
 }
 BENCHMARK(BM_StepCellHoldingAPart)->Unit(benchmark::kMicrosecond);
 
-// Simulated seconds per wall second while carrying the held part 50 cm at 1 m/s (and back).
-void BM_RealTimeFactorCarrying(benchmark::State& state) {
-  Grasp g = GraspPart0(true);
-  Pose X = g.X_WR * g.kin.ForwardTool(g.cell->arm().JointPositions(), g.X_FT);
+// One benchmark iteration per leg: the tool 50 cm along y from X at 1 m/s, then back; the
+// counter real_time_factor is simulated seconds per wall second over the legs.
+void MoveLegs(benchmark::State& state, Grasp& g, const Pose& X) {
   double sim_s = 0.0, wall_s = 0.0;
   int leg = 0;
   for (auto _ : state) {
@@ -123,6 +122,12 @@ void BM_RealTimeFactorCarrying(benchmark::State& state) {
     sim_s += g.cell->clock().Now() - t0;
   }
   state.counters["real_time_factor"] = sim_s / wall_s;
+}
+
+// Simulated seconds per wall second while carrying the held part 50 cm at 1 m/s (and back).
+void BM_RealTimeFactorCarrying(benchmark::State& state) {
+  Grasp g = GraspPart0(true);
+  MoveLegs(state, g, g.X_WR * g.kin.ForwardTool(g.cell->arm().JointPositions(), g.X_FT));
 }
 BENCHMARK(BM_RealTimeFactorCarrying)->Unit(benchmark::kMillisecond)->Iterations(6);
 
@@ -141,19 +146,8 @@ void BM_RealTimeFactorFreeMotion(benchmark::State& state) {
   }
   g.cell->arm().ResetTo(*q);
   g.cell->clock().Sleep(3.0);  // the parts settle and fall asleep
-  double sim_s = 0.0, wall_s = 0.0;
-  int leg = 0;
   const int64_t free0 = g.cell->world().free_motion_steps(), steps0 = g.cell->world().step_count();
-  for (auto _ : state) {
-    Pose X1 = X_start;
-    X1.translation().y() += (leg++ % 2 == 0) ? 0.5 : 0.0;
-    const double t0 = g.cell->clock().Now();
-    const auto w0 = std::chrono::steady_clock::now();
-    g.MoveTo(X1, 1.0, 4.0);
-    wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
-    sim_s += g.cell->clock().Now() - t0;
-  }
-  state.counters["real_time_factor"] = sim_s / wall_s;
+  MoveLegs(state, g, X_start);
   state.counters["free_step_share"] =
       double(g.cell->world().free_motion_steps() - free0) /
       double(std::max<int64_t>(1, g.cell->world().step_count() - steps0));

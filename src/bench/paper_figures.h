@@ -27,11 +27,15 @@ inline constexpr PaperPart kPaperParts[7] = {{1, 0, 5}, {9, 0, 8}, {0, 0, 0}, {0
 /// The paper's failures of one cause ("mismatch", "planner", "angle", "position"), -1 when it
 /// gives none.
 inline int PaperFailures(const std::string& cause) {
-  int n = 0;
-  for (const PaperPart& p : kPaperParts)
-    n += cause == "mismatch" ? p.mismatches : cause == "angle" ? p.angle : p.position;
   if (cause == "planner") return kPaperPlannerFailures;
-  return cause == "mismatch" || cause == "angle" || cause == "position" ? n : -1;
+  int PaperPart::*column = cause == "mismatch" ? &PaperPart::mismatches
+                           : cause == "angle"  ? &PaperPart::angle
+                           : cause == "position" ? &PaperPart::position
+                                                 : nullptr;
+  if (!column) return -1;
+  int n = 0;
+  for (const PaperPart& p : kPaperParts) n += p.*column;
+  return n;
 }
 
 /// True when the names are the paper's parts, No.1 to No.7 in order.

@@ -9,22 +9,6 @@
 
 namespace kittwin::physics {
 
-/// A multibody constraint whose rows the solver gets only while it is solved.
-template <class Constraint>
-class Switchable : public Constraint {
- public:
-  using Constraint::Constraint;
-  /// While false the constraint adds no solver row (the world moves the joint itself).
-  void SetSolved(bool solved) { solved_ = solved; }
-  void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
-                            const btContactSolverInfo& info) override {
-    if (solved_) Constraint::createConstraintRows(rows, data, info);
-  }
-
- private:
-  bool solved_ = true;
-};
-
 /// A joint's limits, whose rows the solver gets only near a bound: within what the joint can
 /// travel in two steps at its speed, plus 0.01 rad. Far from both, each row's impulse is zero.
 class JointLimit : public btMultiBodyJointLimitConstraint {
@@ -34,10 +18,10 @@ class JointLimit : public btMultiBodyJointLimitConstraint {
                             const btContactSolverInfo& info) override;
 };
 
-class JointDrive : public Switchable<btMultiBodyJointMotor> {
+class JointDrive : public btMultiBodyJointMotor {
  public:
   JointDrive(btMultiBody* body, int link, double max_impulse)
-      : Switchable<btMultiBodyJointMotor>(body, link, 0, 0.0, max_impulse) {}
+      : btMultiBodyJointMotor(body, link, 0, 0.0, max_impulse) {}
 
   /// The servo seeks qd_target + ... as World::SetJointMotor states; max_impulse = torque x step.
   void Aim(double q_target, double qd_target, double kp, double kd, double max_impulse);
@@ -46,8 +30,16 @@ class JointDrive : public Switchable<btMultiBodyJointMotor> {
   /// kd (qd_target - qd). Gravity and the links' coupling are what the servo's torque absorbs.
   double FreeVelocity(double q, double qd, double step_s) const;
 
+ /// While false the drive adds no solver row (the world moves the joint itself).
+  void SetSolved(bool solved) { solved_ = solved; }
+  void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
+                            const btContactSolverInfo& info) override {
+    if (solved_) btMultiBodyJointMotor::createConstraintRows(rows, data, info);
+  }
+
  private:
   double q_target_ = 0.0, qd_target_ = 0.0, kp_ = 0.2, kd_ = 1.0;
+  bool solved_ = true;
 };
 
 }  // namespace kittwin::physics

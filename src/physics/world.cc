@@ -11,7 +11,7 @@ namespace kittwin::physics {
 
 void World::Step() {
   Impl& I = *impl_;
-  if (I.mb) {
+  if (I.mb && I.options.free_motion) {  // MoveRobotFreely starts from here
     I.q_before.resize(I.dof_link.size());
     I.qd_before.resize(I.dof_link.size());
     for (size_t j = 0; j < I.dof_link.size(); ++j) {
