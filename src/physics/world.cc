@@ -25,6 +25,7 @@ void World::Step() {
   if (I.robot_free) I.MoveRobotFreely();
   I.UpdateKinematics();
   ++I.steps;
+  I.WatchSpeeds();
 }
 
 // A robot link and a body that is not the robot share a manifold with a point: the contact the

@@ -28,6 +28,19 @@ struct VisualBody {
   bool robot = false;  // a link of the arm or the gripper
 };
 
+/// The worst one part went through in the steps since World::ResetPartWatches (or since the
+/// world was built): for the benchmark's physics-fault check (bench/scoring.h). Truth.
+struct PartWatch {
+  /// Fastest point of the part after a step (m/s): |v| of its centre of mass plus |w| times the
+  /// distance from it to the part's farthest vertex (a bound on every point's speed).
+  double max_speed_m_s = 0.0;
+  double max_speed_t_s = 0.0;  // world time of that step's end
+  /// Deepest of its contact points after a narrow phase (m, >= 0), with anything.
+  double max_penetration_m = 0.0;
+  double max_penetration_t_s = 0.0;  // world time of that narrow phase
+  std::string deepest_into;          // "table", "box", a part's or a robot link's name; "" none
+};
+
 /// Settings of the world; the scene's `physics:` section sets them (keys as the field names).
 struct WorldOptions {
   double step_s = 1.0 / 240.0;   // physics.step_s
@@ -108,6 +121,12 @@ class World {
   Pose TruePocketPose(int pocket) const;  // X_WH
   /// Deepest penetration (m, >= 0) over current contacts that involve `part` (-1: any contact).
   double MaxPenetration(int part = -1) const;
+
+  /// The running maxima of `part` (InputError for an absent part). Each step updates them at a
+  /// cost of one walk over the manifolds and one velocity per awake part.
+  PartWatch PartWatchOf(int part) const;
+  /// Starts every part's running maxima again from zero.
+  void ResetPartWatches();
 
   /// Meshes of table, box, parts and robot links at their current poses.
   std::vector<VisualBody> VisualBodies() const;

@@ -114,7 +114,10 @@ void World::Impl::SetUpDynamics() {
     auto cell_world = std::make_unique<CellDynamicsWorld>(&dispatcher, &broadphase, &solver,
                                                           &config, options.contact_islands);
     cell_world->normals_follow_bodies = options.contact_normals_follow_bodies;
-    cell_world->after_narrow_phase = [this] { DecideFreeMotion(); };
+    cell_world->after_narrow_phase = [this] {
+      DecideFreeMotion();
+      WatchContacts();
+    };
     world = std::move(cell_world);
   }
   btMultiBodyDynamicsWorld& w = *world;
@@ -161,6 +164,9 @@ void World::Impl::AddParts(const scene::Scene& scene, const scene::Layout& layou
   const int n = static_cast<int>(scene.parts.size());
   parts.assign(n, nullptr);
   X_PB.assign(n, Pose::Identity());
+  part_names.assign(n, "");
+  part_reach_m.assign(n, 0.0);
+  watches.assign(n, Watch{});
   part_meshes.resize(n);
   for (int i = 0; i < n; ++i) {
     const scene::PartSpec& spec = scene.parts[i];
@@ -178,6 +184,12 @@ void World::Impl::AddParts(const scene::Scene& scene, const scene::Layout& layou
     X_PBi.linear() = V;
     X_PBi.translation() = mp.p_com;
     X_PB[i] = X_PBi;
+    part_names[i] = spec.name;
+    for (const auto& piece : spec.pieces)  // the farthest vertex from the centre of mass
+      for (const Eigen::Vector2d& v : piece.outline)
+        for (double z : {piece.z_min, piece.z_max})
+          part_reach_m[i] =
+              std::max(part_reach_m[i], (Eigen::Vector3d(v.x(), v.y(), z) - mp.p_com).norm());
     btCompoundShape* c = PrismCompound(spec.pieces, X_PBi.inverse());
     btRigidBody::btRigidBodyConstructionInfo info(spec.mass_kg, nullptr, c, ToBt(diag));
     info.m_startWorldTransform = ToBt(layout.X_WP[i] * X_PBi);

@@ -1,5 +1,7 @@
 // The world's contact queries (MaxPenetration, LinkTouches, LinkContactForce) over the contact
-// points the last step left, through the one manifold visitor (contact_visitor.h).
+// points the last step left, through the one manifold visitor (contact_visitor.h), and the parts'
+// watch: each part's deepest contact point after every narrow phase, its fastest point after
+// every step.
 #include "physics/contact_visitor.h"
 #include "physics/world_impl.h"
 
@@ -43,6 +45,59 @@ double World::LinkContactForce(int link) const {
                   return true;
                 });
   return impulse / I.options.step_s;
+}
+
+// One walk over every manifold: a point's depth counts for the part on either side of it.
+void World::Impl::WatchContacts() {
+  const double t = steps * options.step_s;  // the narrow phase sees the state at the step's start
+  btDispatcher& d = *world->getDispatcher();
+  for (int m = 0; m < d.getNumManifolds(); ++m) {
+    const btPersistentManifold* pm = d.getManifoldByIndexInternal(m);
+    double deepest = 0.0;
+    for (int c = 0; c < pm->getNumContacts(); ++c)
+      deepest = std::max(deepest, -static_cast<double>(pm->getContactPoint(c).getDistance()));
+    if (deepest <= 0.0) continue;
+    const btCollisionObject* body[2] = {pm->getBody0(), pm->getBody1()};
+    for (int k = 0; k < 2; ++k) {
+      const int i = PartIndexOf(body[k]);
+      if (i < 0 || deepest <= watches[i].depth) continue;
+      watches[i].depth = deepest;
+      watches[i].depth_t = t;
+      watches[i].into = body[1 - k];
+    }
+  }
+}
+
+void World::Impl::WatchSpeeds() {
+  const double t = steps * options.step_s;
+  for (size_t i = 0; i < parts.size(); ++i) {
+    const btRigidBody* b = parts[i];
+    if (!b || !b->isActive()) continue;
+    const double v = b->getLinearVelocity().length() +
+                     b->getAngularVelocity().length() * part_reach_m[i];
+    if (v <= watches[i].speed) continue;
+    watches[i].speed = v;
+    watches[i].speed_t = t;
+  }
+}
+
+std::string World::Impl::BodyName(const btCollisionObject* o) const {
+  if (!o) return "";
+  if (o == table) return "table";
+  if (o == box) return "box";
+  if (const int i = PartIndexOf(o); i >= 0) return part_names[i];
+  if (const int l = RobotLinkOf(o); l >= 0) return links.at(l).name;
+  return "?";
+}
+
+PartWatch World::PartWatchOf(int part) const {
+  impl_->Part(part);  // throws for an absent part
+  const Impl::Watch& w = impl_->watches[part];
+  return {w.speed, w.speed_t, w.depth, w.depth_t, impl_->BodyName(w.into)};
+}
+
+void World::ResetPartWatches() {
+  for (auto& w : impl_->watches) w = Impl::Watch{};
 }
 
 }  // namespace kittwin::physics

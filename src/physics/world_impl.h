@@ -59,6 +59,8 @@ struct World::Impl {
   btRigidBody* box = nullptr;
   std::vector<btRigidBody*> parts;  // null when left out
   std::vector<Pose> X_PB;           // part body (COM, principal) frame in P
+  std::vector<std::string> part_names;
+  std::vector<double> part_reach_m;  // farthest vertex of each part from its centre of mass
   // Scene copies needed later.
   std::vector<geometry::TriangleMesh> part_meshes;
   geometry::TriangleMesh box_mesh, table_mesh;
@@ -92,6 +94,13 @@ struct World::Impl {
     for (auto& b : bodies) world->removeRigidBody(b.get());
   }
 
+  // Per part: the running maxima behind World::PartWatchOf (world_contacts.cc).
+  struct Watch {
+    double speed = 0.0, speed_t = 0.0, depth = 0.0, depth_t = 0.0;
+    const btCollisionObject* into = nullptr;
+  };
+  std::vector<Watch> watches;
+
   // ---- Building (world_build.cc, robot_build.cc) ----------------------------------------------
   void SetUpDynamics();
   void AddTable(const scene::Scene& scene);
@@ -112,6 +121,15 @@ struct World::Impl {
   bool RobotTouchesAnything() const;
   void DecideFreeMotion();  // after the narrow phase: drives solved or not
   void MoveRobotFreely();   // after the step: each joint by its drive's law
+
+  // ---- The parts' watch (world_contacts.cc) ------------------------------------------------------
+  int PartIndexOf(const btCollisionObject* o) const {
+    const int i = o->getUserIndex();
+    return i >= 0 && i < static_cast<int>(parts.size()) && parts[i] == o ? i : -1;
+  }
+  void WatchContacts();  // after the narrow phase: each part's deepest point
+  void WatchSpeeds();    // after the step: each awake part's fastest point
+  std::string BodyName(const btCollisionObject* o) const;
 
   // ---- State ------------------------------------------------------------------------------
   void UpdateKinematics() {
