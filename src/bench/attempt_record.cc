@@ -46,7 +46,8 @@ const std::vector<FailureCause>& AllFailureCauses() {
 namespace {
 
 // The fields of an attempt's JSON object, one list for writing and reading (the object also has
-// "type" and the derived "success"). Record is AttemptRecord or const AttemptRecord.
+// "type" and the derived "success", and the physics watch's optional fields, PhysicsFields).
+// Record is AttemptRecord or const AttemptRecord.
 template <typename Record, typename Field>
 void AttemptFields(Record& a, Field&& field) {
   field("iteration", a.iteration);
@@ -67,6 +68,15 @@ void AttemptFields(Record& a, Field&& field) {
   field("note", a.note);
   field("sim_s", a.sim_s);
   field("wall_s", a.wall_s);
+}
+
+// The physics watch's fields, written always, read when present (older logs: no fault).
+template <typename Record, typename Field>
+void PhysicsFields(Record& a, Field&& field) {
+  field("peak_part_speed_m_s", a.peak_part_speed_m_s);
+  field("peak_penetration_m", a.peak_penetration_m);
+  field("physics_fault", a.physics_fault);
+  field("physics_fault_note", a.physics_fault_note);
 }
 
 // The fields of an iteration's JSON object but "type" and the optional "disturbed".
@@ -119,6 +129,7 @@ nlohmann::json ToJson(const AttemptRecord& a) {
   j["type"] = "attempt";
   AttemptFields(a, [&j](const char* key, const auto& value) { Put(j, key, value); });
   j["success"] = a.success();
+  PhysicsFields(a, [&j](const char* key, const auto& value) { Put(j, key, value); });
   return j;
 }
 
@@ -134,6 +145,9 @@ AttemptRecord AttemptFromJson(const nlohmann::json& j, const std::string& where)
   if (!j.is_object()) throw InputError(where + ": not a JSON object");
   AttemptRecord a;
   AttemptFields(a, [&](const char* key, auto& value) { Take(j, key, where, value); });
+  PhysicsFields(a, [&](const char* key, auto& value) {
+    if (j.contains(key)) Take(j, key, where, value);
+  });
   return a;
 }
 

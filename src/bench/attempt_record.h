@@ -47,6 +47,14 @@ struct AttemptRecord {
   FailureCause cause = FailureCause::kOther;
   std::string note;   // free text: the task's status or the error of a broken iteration
   double sim_s = 0;   // simulated time of the attempt
+  // The physics watch over every step of the attempt (bench/scoring.h's PhysicsFaultOf): the
+  // fastest point of any part, the deepest contact of any part, and whether either broke a
+  // physical bound. A fault does not change `cause` (what the truth shows at the end); it says
+  // that the simulation behind it is not to be trusted. Older logs without the keys: no fault.
+  double peak_part_speed_m_s = 0;
+  double peak_penetration_m = 0;
+  bool physics_fault = false;
+  std::string physics_fault_note;  // which part broke which bound, when and how; "" when none
   double wall_s = 0;  // wall-clock time of the attempt (timing only)
 
   bool success() const { return cause == FailureCause::kNone; }

@@ -10,10 +10,11 @@ namespace kittwin::bench {
 
 using task::TaskEvent;
 
-IterationScorer::IterationScorer(const scene::Scene& scene, const physics::World& world,
-                                 AttemptSink& sink)
-    : scene_(scene), world_(world), sink_(sink) {
+IterationScorer::IterationScorer(const scene::Scene& scene, physics::World& world,
+                                 AttemptSink& sink, const PhysicsBounds& bounds)
+    : scene_(scene), world_(world), sink_(sink), bounds_(bounds) {
   for (int i = 0; i < world.num_parts(); ++i) start_.push_back(world.TruePartPose(i));
+  world_.ResetPartWatches();
 }
 
 void IterationScorer::OnEvent(TaskEvent e, const task::AttemptReport& a) {
@@ -64,6 +65,7 @@ void IterationScorer::OnAttempt(const task::AttemptReport& a) {
            (a.message.empty() ? "" : ": " + a.message);
   r.sim_s = a.t_end_s - a.t_start_s;
   r.wall_s = wall_of_attempt ? wall_of_attempt() : 0.0;
+  WatchPhysics(&r);
   LogEndOfAttempt(r);
   for (int part : placed_)  // who knocked whom out (-vv)
     if (!ScoreOf(part).fully_inside) {
@@ -73,6 +75,18 @@ void IterationScorer::OnAttempt(const task::AttemptReport& a) {
   if (r.success()) placed_.push_back(r.part);
   sink_.Record(r);
   slip_true_.reset();
+}
+
+void IterationScorer::WatchPhysics(AttemptRecord* r) {
+  std::vector<std::pair<std::string, physics::PartWatch>> watches;
+  for (int i = 0; i < world_.num_parts(); ++i)
+    if (world_.has_part(i)) watches.push_back({scene_.parts[i].name, world_.PartWatchOf(i)});
+  JudgePhysics(watches, bounds_, r);
+  world_.ResetPartWatches();
+  if (r->physics_fault) {
+    KITTWIN_LOG(kWarn, "attempt of " << r->part_name << ": physics fault: "
+                                      << r->physics_fault_note);
+  }
 }
 
 std::vector<std::string> IterationScorer::Disturbed() const {

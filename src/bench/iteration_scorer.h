@@ -21,7 +21,10 @@ namespace kittwin::bench {
 class IterationScorer : public task::TaskObserver {
  public:
   /// Remembers every part's start pose: an attempt is the part nearest its overview centroid.
-  IterationScorer(const scene::Scene& scene, const physics::World& world, AttemptSink& sink);
+  /// Starts the world's part watches afresh: each attempt's record judges every part's watch
+  /// over the steps since the previous attempt ended (bench/scoring.h's JudgePhysics).
+  IterationScorer(const scene::Scene& scene, physics::World& world, AttemptSink& sink,
+                  const PhysicsBounds& bounds = DefaultPhysicsBounds());
 
   void OnEvent(task::TaskEvent e, const task::AttemptReport& a) override;
   void OnAttempt(const task::AttemptReport& a) override;
@@ -40,10 +43,12 @@ class IterationScorer : public task::TaskObserver {
   void LogHangsOffPocket(int part, int tool, const task::AttemptReport& a) const;
   void LogCentroid(task::TaskEvent e, int part) const;
   void LogEndOfAttempt(const AttemptRecord& r) const;
+  void WatchPhysics(AttemptRecord* r);  // judges the parts' watches, then resets them
 
   const scene::Scene& scene_;
-  const physics::World& world_;
+  physics::World& world_;
   AttemptSink& sink_;
+  PhysicsBounds bounds_;
   std::vector<Pose> start_;         // X_WP of every part at the start of the iteration
   std::optional<Pose> X_TP_grasp_;  // the part in the tool frame at the final grasp
   std::vector<int> placed_;         // parts whose attempt succeeded, in attempt order

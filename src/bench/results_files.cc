@@ -82,7 +82,8 @@ std::string AttemptsCsv(const RunLog& log) {
   std::ostringstream s;
   s << "iteration,order,part,part_name,hole,match_correct,planner,replans,grasps,"
        "slip_measured_x_m,slip_measured_y_m,slip_true_x_m,slip_true_y_m,position_error_m,"
-       "angle_error_rad,fully_inside,success,cause,sim_s,wall_s,note\n";
+       "angle_error_rad,fully_inside,success,cause,sim_s,wall_s,physics_fault,peak_part_speed_m_s,"
+       "peak_penetration_m,note\n";
   for (const auto& a : log.attempts) {
     s << a.iteration << ',' << a.order << ',' << a.part << ',' << CsvField(a.part_name) << ','
       << a.hole << ',' << (a.match_correct ? 1 : 0) << ',' << CsvField(a.planner) << ','
@@ -91,7 +92,9 @@ std::string AttemptsCsv(const RunLog& log) {
       << Pair(a.slip_true_m, 1) << ',' << Fixed(a.position_error_m, 6) << ','
       << Fixed(a.angle_error_rad, 6) << ',' << (a.fully_inside ? 1 : 0) << ','
       << (a.success() ? 1 : 0) << ',' << ToString(a.cause) << ',' << Fixed(a.sim_s, 3) << ','
-      << Fixed(a.wall_s, 3) << ',' << CsvField(a.note) << '\n';
+      << Fixed(a.wall_s, 3) << ',' << (a.physics_fault ? 1 : 0) << ','
+      << Fixed(a.peak_part_speed_m_s, 3) << ',' << Fixed(a.peak_penetration_m, 6) << ','
+      << CsvField(a.note) << '\n';
   }
   return s.str();
 }
@@ -172,14 +175,24 @@ std::string ReportMarkdown(const RunInfo& info, const RunLog& log, const ojson& 
   if (paper_set) s << "The paper's object No.k is the scene's k-th part.\n\n";
 
   // Failure causes.
-  s << "## Failure causes\n\n| cause | attempts |\n|---|---|\n";
+  s << "## Failure causes\n\n| cause | attempts | of which physics faults |\n|---|---|---|\n";
+  const ojson no_faults = {{"attempts", 0}, {"by_cause", ojson::object()}};
+  const ojson& pf = sm.contains("physics_faults") ? sm["physics_faults"] : no_faults;
+  const auto faults_of = [&pf](const std::string& cause) {
+    return pf["by_cause"].contains(cause) ? pf["by_cause"][cause].get<int>() : 0;
+  };
   for (auto it = sm["failures"].begin(); it != sm["failures"].end(); ++it) {
-    s << "| " << it.key() << " | " << it.value().get<int>() << " |\n";
+    s << "| " << it.key() << " | " << it.value().get<int>() << " | " << faults_of(it.key())
+      << " |\n";
   }
   s << "\nThe scorer checks, in order: broken (the iteration threw), planner (no path), mismatch "
        "(wrong hole), grasp_lost (the part is not in the box), angle (the part would not fit the "
        "pocket at its final yaw even centred), position (it would, but a corner is out), "
-       "other.\n\n";
+       "other.\n\n"
+    << "Physics faults: " << pf["attempts"].get<int>() << " of " << sm["attempts"].get<int>()
+    << " attempts (" << faults_of("none") << " of them placed) had a part faster or sunk deeper "
+       "than physics allows in some step (physics_fault_note in attempts.jsonl); their causes "
+       "are the truth at the end, but not a simulation to trust.\n\n";
 
   // Where they happened: the failed attempts grouped by cause, the task's stage and what the
   // planner met (from each attempt's note).

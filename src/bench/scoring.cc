@@ -1,6 +1,7 @@
 #include "bench/scoring.h"
 
 #include <cmath>
+#include <sstream>
 
 #include "geometry/polygon_ops.h"
 
@@ -50,6 +51,41 @@ FailureCause ClassifyAttempt(bool match_correct, const std::string& task_status,
   if (score.position_error_m > 0.02) return FailureCause::kGraspLost;
   if (!score.fits_at_this_yaw) return FailureCause::kAngle;
   return FailureCause::kPosition;
+}
+
+// Speed: the UR10's published tool speed is 1 m/s (typical), but its joint maxima (120 and 180
+// deg/s) under the scenes' planning cap of 2 rad/s move a fingertip at up to 2.3 m/s (measured
+// over iteration 16 of tests/scenes/other_parts.yaml, seed 11, 2026-12-21), and a part that
+// falls from the 0.30 m transit height (moves.h) lands at 2.5 m/s: 2.3 + 2.5 < 5 m/s. Depth: the
+// world's impacts sink parts 0.2-2.4 mm, a squeeze between fingers and table under 3 mm.
+PhysicsBounds DefaultPhysicsBounds() {
+  PhysicsBounds b;
+  b.max_part_speed_m_s = 5.0;
+  b.max_penetration_m = 0.005;
+  return b;
+}
+
+void JudgePhysics(const std::vector<std::pair<std::string, physics::PartWatch>>& parts,
+                  const PhysicsBounds& bounds, AttemptRecord* r) {
+  std::ostringstream note;
+  note.precision(3);
+  for (const auto& [name, w] : parts) {
+    r->peak_part_speed_m_s = std::max(r->peak_part_speed_m_s, w.max_speed_m_s);
+    r->peak_penetration_m = std::max(r->peak_penetration_m, w.max_penetration_m);
+    const bool fast = w.max_speed_m_s > bounds.max_part_speed_m_s;
+    const bool deep = w.max_penetration_m > bounds.max_penetration_m;
+    if (!fast && !deep) continue;
+    if (r->physics_fault) note << "; ";
+    r->physics_fault = true;
+    note << name;
+    if (fast) note << " at " << w.max_speed_m_s << " m/s at t = " << w.max_speed_t_s << " s";
+    if (fast && deep) note << ",";
+    if (deep) {
+      note << " " << w.max_penetration_m * 1e3 << " mm into " << w.deepest_into << " at t = "
+           << w.max_penetration_t_s << " s";
+    }
+  }
+  r->physics_fault_note = note.str();
 }
 
 }  // namespace kittwin::bench

@@ -4,8 +4,13 @@
 // region at all), angle (would not fit at its final yaw even centred), position, other.
 #pragma once
 
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "bench/attempt_record.h"
 #include "common/pose.h"
+#include "physics/world.h"
 #include "scene/scene.h"
 
 namespace kittwin::bench {
@@ -35,5 +40,20 @@ bool FullyInPocket(const scene::PartSpec& part, const Pose& X_WP, const scene::P
 /// its own pocket is a success whatever the task reported.
 FailureCause ClassifyAttempt(bool match_correct, const std::string& task_status,
                              const PocketScore& score);
+
+/// What no part of the cell can do physically (docs/benchmark.md, "physics faults"). Nothing but
+/// the robot and gravity move a part: it is never faster than the robot's fastest point plus a
+/// fall from the transit height, and solid bodies do not sink into each other beyond the contact
+/// solver's working depth (impacts 0.2-2.4 mm, squeezed grasps under 3 mm).
+struct PhysicsBounds {
+  double max_part_speed_m_s = 0;
+  double max_penetration_m = 0;
+};
+PhysicsBounds DefaultPhysicsBounds();
+
+/// Fills the record's physics watch (peak_part_speed_m_s, peak_penetration_m, physics_fault,
+/// physics_fault_note) from every part's watch over the attempt: (name, watch) per part present.
+void JudgePhysics(const std::vector<std::pair<std::string, physics::PartWatch>>& parts,
+                  const PhysicsBounds& bounds, AttemptRecord* record);
 
 }  // namespace kittwin::bench

@@ -63,9 +63,14 @@ Interval Wilson(int success, int n, double z) {
 void Tally::Add(const AttemptRecord& a) {
   ++attempts;
   if (failures.empty()) {
-    for (FailureCause c : AllFailureCauses()) failures[c] = 0;
+    for (FailureCause c : AllFailureCauses()) failures[c] = physics_faults_by_cause[c] = 0;
+    physics_faults_by_cause[FailureCause::kNone] = 0;
   }
   if (!a.success()) ++failures[a.cause];
+  if (a.physics_fault) {
+    ++physics_faults;
+    ++physics_faults_by_cause[a.cause];
+  }
   // Matching is judged wherever the task got as far as choosing a hole.
   if (a.cause != FailureCause::kBroken || a.hole >= 0) {
     ++matching_total;
@@ -101,6 +106,22 @@ ojson Failures(const Tally& t) {
     auto it = t.failures.find(c);
     j[ToString(c)] = it == t.failures.end() ? 0 : it->second;
   }
+  return j;
+}
+
+// The attempts with a physics fault: how many, and by the cause the scorer gave them ("none":
+// placed all the same).
+ojson PhysicsFaults(const Tally& t) {
+  ojson j;
+  j["attempts"] = t.physics_faults;
+  ojson by = ojson::object();
+  for (FailureCause c : AllFailureCauses()) {
+    auto it = t.physics_faults_by_cause.find(c);
+    by[ToString(c)] = it == t.physics_faults_by_cause.end() ? 0 : it->second;
+  }
+  auto none = t.physics_faults_by_cause.find(FailureCause::kNone);
+  by[ToString(FailureCause::kNone)] = none == t.physics_faults_by_cause.end() ? 0 : none->second;
+  j["by_cause"] = by;
   return j;
 }
 
@@ -201,6 +222,7 @@ ojson Summarize(const RunInfo& info, const RunLog& log) {
   j["overall_at_end"] = Rate(all.overall_success - disturbed, all.overall_attempts);
   j["complete_kits"] = complete_kits;
   j["failures"] = Failures(all);
+  j["physics_faults"] = PhysicsFaults(all);
   j["errors"] = all_errors.ToJson();
   ojson pp = ojson::object();
   for (size_t i = 0; i < per.size(); ++i) {
@@ -213,6 +235,7 @@ ojson Summarize(const RunInfo& info, const RunLog& log) {
     p["overall"] = Rate(t.overall_success, t.overall_attempts);
     p["grasp_place"] = Rate(t.grasp_place_success, t.grasp_place_attempts);
     p["failures"] = Failures(t);
+    p["physics_faults"] = t.physics_faults;
     p["errors"] = per_errors[i].ToJson();
     pp[info.part_names[i]] = p;
   }

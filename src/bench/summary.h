@@ -41,6 +41,8 @@ struct Tally {
   int overall_attempts = 0, overall_success = 0;          // planner failures left out
   int grasp_place_attempts = 0, grasp_place_success = 0;  // ...and mismatches left out
   std::map<FailureCause, int> failures;                   // every cause, zeros included
+  int physics_faults = 0;                                 // attempts, whatever their cause
+  std::map<FailureCause, int> physics_faults_by_cause;    // kNone too; every cause, zeros included
 
   void Add(const AttemptRecord& a);
 };

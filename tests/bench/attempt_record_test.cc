@@ -27,10 +27,39 @@ TEST(AttemptRecord, JsonRoundTripKeepsEveryField) {
   a.note = "chose hole 4";
   a.sim_s = 31.5;
   a.wall_s = 1.25;
+  a.peak_part_speed_m_s = 7.5;
+  a.peak_penetration_m = 0.012;
+  a.physics_fault = true;
+  a.physics_fault_note = "no6 at 7.5 m/s at t = 3 s";
   const AttemptRecord b = AttemptFromJson(ToJson(a), "test");
   EXPECT_EQ(ToJson(a), ToJson(b));
   EXPECT_EQ(b.cause, FailureCause::kMismatch);
   EXPECT_FALSE(b.success());
+  EXPECT_TRUE(b.physics_fault);
+  EXPECT_EQ(b.physics_fault_note, a.physics_fault_note);
+}
+
+// A log written before the physics watch existed reads as no fault (--resume, kittwin merge); a
+// watch field of the wrong type names its key.
+TEST(AttemptRecord, OlderLogsWithoutThePhysicsWatchReadAsNoFault) {
+  AttemptRecord a;
+  a.physics_fault = true;
+  nlohmann::json j = ToJson(a);
+  for (const char* key :
+       {"peak_part_speed_m_s", "peak_penetration_m", "physics_fault", "physics_fault_note"})
+    j.erase(key);
+  const AttemptRecord b = AttemptFromJson(j, "test");
+  EXPECT_FALSE(b.physics_fault);
+  EXPECT_EQ(b.peak_part_speed_m_s, 0.0);
+  EXPECT_TRUE(b.physics_fault_note.empty());
+  j["physics_fault"] = "yes";
+  try {
+    AttemptFromJson(j, "attempts.jsonl: line 2");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("key 'physics_fault' has the wrong type"),
+              std::string::npos);
+  }
 }
 
 TEST(AttemptRecord, IterationRoundTrip) {

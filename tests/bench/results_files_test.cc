@@ -60,6 +60,21 @@ TEST(ResultsFiles, ReportHasThePapersTablesBesideTheTwins) {
   EXPECT_NE(md.find("plots/per_part_success.svg"), std::string::npos);
 }
 
+// The failure table counts the physics faults by cause, and a line gives them all.
+TEST(ResultsFiles, ReportCountsThePhysicsFaults) {
+  RunLog log = Log();
+  log.attempts[6].physics_fault = true;  // the position failure
+  log.attempts[0].physics_fault = true;  // a placed one
+  const auto sm = Summarize(Info(), log);
+  const std::string md = ReportMarkdown(Info(), log, sm);
+  EXPECT_NE(md.find("| cause | attempts | of which physics faults |"), std::string::npos);
+  EXPECT_NE(md.find("| position | 1 | 1 |"), std::string::npos);
+  EXPECT_NE(md.find("| mismatch | 1 | 0 |"), std::string::npos);
+  EXPECT_NE(md.find("Physics faults: 2 of 7 attempts (1 of them placed)"), std::string::npos);
+  EXPECT_NE(AttemptsCsv(log).find(",physics_fault,peak_part_speed_m_s,peak_penetration_m,note\n"),
+            std::string::npos);
+}
+
 // Seven parts that are not the paper's get no paper column per part: its No.k is not theirs.
 TEST(ResultsFiles, OtherPartsGetNoPaperFiguresPerPart) {
   RunInfo info = Info();

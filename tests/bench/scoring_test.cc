@@ -101,5 +101,43 @@ TEST(ScoringTest, CausesInThePapersOrder) {
   EXPECT_EQ(ClassifyAttempt(true, "not_seen", out), FailureCause::kOther);
 }
 
+// JudgePhysics: the peaks over every part, a fault when any part breaks either bound, and a note
+// naming the part, the bound it broke and when.
+TEST(ScoringTest, APartFasterOrDeeperThanTheBoundsIsAPhysicsFault) {
+  PhysicsBounds bounds;
+  bounds.max_part_speed_m_s = 4.0;
+  bounds.max_penetration_m = 0.004;
+  physics::PartWatch calm, fast, deep;
+  calm.max_speed_m_s = 1.2;
+  calm.max_penetration_m = 0.0008;
+  fast.max_speed_m_s = 9.5;
+  fast.max_speed_t_s = 12.3;
+  deep.max_penetration_m = 0.011;
+  deep.max_penetration_t_s = 3.5;
+  deep.deepest_into = "table";
+  AttemptRecord r;
+  JudgePhysics({{"a", calm}}, bounds, &r);
+  EXPECT_FALSE(r.physics_fault);
+  EXPECT_EQ(r.physics_fault_note, "");
+  EXPECT_DOUBLE_EQ(r.peak_part_speed_m_s, 1.2);
+  EXPECT_DOUBLE_EQ(r.peak_penetration_m, 0.0008);
+  AttemptRecord f;
+  JudgePhysics({{"a", calm}, {"b", fast}, {"c", deep}}, bounds, &f);
+  EXPECT_TRUE(f.physics_fault);
+  EXPECT_DOUBLE_EQ(f.peak_part_speed_m_s, 9.5);
+  EXPECT_DOUBLE_EQ(f.peak_penetration_m, 0.011);
+  EXPECT_EQ(f.physics_fault_note, "b at 9.5 m/s at t = 12.3 s; c 11 mm into table at t = 3.5 s");
+}
+
+// The default bounds are the robot's and gravity's (docs/benchmark.md): above what a carry and a
+// fall from the transit height give, far below what a solver's kick gives.
+TEST(ScoringTest, TheDefaultPhysicsBoundsLieBetweenACarryAndAKick) {
+  const PhysicsBounds b = DefaultPhysicsBounds();
+  EXPECT_GT(b.max_part_speed_m_s, 1.0 + std::sqrt(2 * 9.81 * 0.3));
+  EXPECT_LT(b.max_part_speed_m_s, 10.0);
+  EXPECT_GE(b.max_penetration_m, 0.002);
+  EXPECT_LE(b.max_penetration_m, 0.005);
+}
+
 }  // namespace
 }  // namespace kittwin::bench

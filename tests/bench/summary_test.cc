@@ -104,6 +104,30 @@ TEST(Summary, PartsKnockedOutLaterCountAtTheEndOnly) {
   EXPECT_EQ(Summarize(info, log)["complete_kits"], 1);
 }
 
+// Physics faults are counted whatever the attempt's cause, overall, by cause and per part; the
+// causes and rates do not change.
+TEST(Summary, CountsPhysicsFaultsOverallByCauseAndPerPart) {
+  RunInfo info;
+  info.part_names = {"p0", "p1"};
+  RunLog log;
+  log.attempts = {A(0, FailureCause::kNone), A(0, FailureCause::kGraspLost),
+                  A(1, FailureCause::kGraspLost), A(1, FailureCause::kNone)};
+  const auto before = Summarize(info, log);
+  EXPECT_EQ(before["physics_faults"]["attempts"], 0);
+  log.attempts[0].physics_fault = true;  // placed all the same
+  log.attempts[1].physics_fault = true;
+  log.attempts[2].physics_fault = true;
+  const auto s = Summarize(info, log);
+  EXPECT_EQ(s["physics_faults"]["attempts"], 3);
+  EXPECT_EQ(s["physics_faults"]["by_cause"]["none"], 1);
+  EXPECT_EQ(s["physics_faults"]["by_cause"]["grasp_lost"], 2);
+  EXPECT_EQ(s["physics_faults"]["by_cause"]["position"], 0);
+  EXPECT_EQ(s["per_part"]["p0"]["physics_faults"], 2);
+  EXPECT_EQ(s["per_part"]["p1"]["physics_faults"], 1);
+  EXPECT_EQ(s["overall"], before["overall"]);
+  EXPECT_EQ(s["failures"], before["failures"]);
+}
+
 TEST(Summary, UnknownPartIsAnInputError) {
   RunInfo info;
   info.part_names = {"p0"};

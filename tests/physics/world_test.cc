@@ -11,6 +11,7 @@
 #include <cstring>
 
 #include "bench/scoring.h"
+#include "common/error.h"
 #include "common/rng.h"
 #include "geometry/polygon_ops.h"
 #include "physics_test_util.h"
@@ -422,6 +423,46 @@ TEST_F(WorldTest, ARobotLinkThatTouchesSomethingIsSolvedNotMovedFreely) {
   EXPECT_GT(touching_steps, 50);
   EXPECT_EQ(touching_free, 0);
   EXPECT_GT(w.free_motion_steps(), 100);  // the way down, in free space
+}
+
+// The parts' watch (World::PartWatchOf) and the benchmark's bounds on it: a part spawned 10 mm
+// into the table reads that deep into "table" and is a physics fault; one dropped from 2.5 m
+// reaches 7 m/s before it lands, faster than anything in the cell can make a part, and is one too.
+TEST_F(WorldTest, ThePartWatchFlagsAPartSunkIntoTheTableAndAPartFallingTooFast) {
+  const scene::Scene& s = S();
+  const bench::PhysicsBounds bounds = bench::DefaultPhysicsBounds();
+  const auto fault = [&](const PartWatch& pw) {
+    bench::AttemptRecord r;
+    bench::JudgePhysics({{s.parts[0].name, pw}}, bounds, &r);
+    std::printf("%s: %s\n", s.parts[0].name.c_str(), r.physics_fault_note.c_str());
+    return r.physics_fault;
+  };
+  scene::Layout sunk = ParkedLayout(s, BoxPose(s));
+  sunk.X_WP[0] = PoseFromXyzRpy(-0.3, 0.2, s.table_top_z() - 0.010, 0, 0, 0.7);
+  World w(s, sunk, nullptr, nullptr, OnlyPart(0));
+  w.Step();
+  PartWatch pw = w.PartWatchOf(0);
+  EXPECT_NEAR(pw.max_penetration_m, 0.010, 0.001);
+  EXPECT_EQ(pw.deepest_into, "table");
+  EXPECT_DOUBLE_EQ(pw.max_penetration_t_s, 0.0);  // the first narrow phase saw it
+  EXPECT_TRUE(fault(pw));
+  w.StepFor(1.0);  // pushed out; the watch keeps the worst until it is reset
+  EXPECT_NEAR(w.PartWatchOf(0).max_penetration_m, 0.010, 0.001);
+  w.ResetPartWatches();
+  w.StepFor(1.0);
+  EXPECT_LT(w.PartWatchOf(0).max_penetration_m, 5e-4);  // at rest on the table again
+  EXPECT_FALSE(fault(w.PartWatchOf(0)));
+
+  scene::Layout high = ParkedLayout(s, BoxPose(s));
+  high.X_WP[0] = PoseFromXyzRpy(-0.3, 0.2, s.table_top_z() + 2.5, 0, 0, 0.7);
+  World fall(s, high, nullptr, nullptr, OnlyPart(0));
+  fall.StepFor(0.1);
+  EXPECT_FALSE(fault(fall.PartWatchOf(0)));  // 1 m/s after 0.1 s
+  fall.StepFor(1.0);
+  pw = fall.PartWatchOf(0);
+  EXPECT_GT(pw.max_speed_m_s, 0.98 * std::sqrt(2 * 9.81 * 2.5));
+  EXPECT_TRUE(fault(pw));
+  EXPECT_THROW(fall.PartWatchOf(1), InputError);  // left out by only_parts
 }
 
 }  // namespace

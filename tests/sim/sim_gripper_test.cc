@@ -9,6 +9,7 @@
 #include <cstdio>
 
 #include "../physics/physics_test_util.h"
+#include "bench/scoring.h"
 #include "geometry/polygon_ops.h"
 #include "robot/gripper_geometry.h"
 #include "sim_test_util.h"
@@ -158,6 +159,7 @@ struct GraspResult {
   double closure_mm = 0, closure_deg = 0;  // part motion in W while the fingers close
   double carry_mm = 0, carry_deg = 0;      // part motion in the hand from closure to the end
   double drop_z = 0;                       // part height above the table at the end
+  physics::PartWatch watch;                // the part's worst speed and depth over it all
 };
 
 // How far (m) the gripper's phalanges reach beyond the tool point along the tool axis over the
@@ -310,6 +312,7 @@ GraspResult GraspAndCarry(const scene::Scene& s, int i, double yaw = 0.4,
   r.carry_mm = (X_TP2.translation() - X_TP1.translation()).norm() * 1e3;
   r.carry_deg = AngleBetween(X_TP1.linear(), X_TP2.linear()) * 180 / M_PI;
   r.drop_z = w.TruePartPose(i).translation().z() - s.table_top_z();
+  r.watch = w.PartWatchOf(i);
   r.ok = true;
   return r;
 }
@@ -391,6 +394,24 @@ TEST(SimGripper, EveryPartIsStillHeldAfterTheCarryAt1MetrePerSecond) {
     ASSERT_TRUE(r.ok) << s.parts[i].name;
     EXPECT_TRUE(r.status.InContact()) << s.parts[i].name;
     EXPECT_GT(r.drop_z, 0.15) << s.parts[i].name << " dropped";
+  }
+}
+
+// The benchmark's physics watch raises no false alarm on a grasp, a 20 cm lift and a 50 cm carry
+// at 1 m/s: every part's fastest point and deepest contact stay within bench::PhysicsBounds.
+TEST(SimGripper, AGraspAndACarryAt1MetrePerSecondAreNoPhysicsFault) {
+  const scene::Scene& s = S();
+  const bench::PhysicsBounds bounds = bench::DefaultPhysicsBounds();
+  for (int i = 0; i < static_cast<int>(s.parts.size()); ++i) {
+    const GraspResult r = GraspAndCarry(s, i);
+    ASSERT_TRUE(r.ok) << s.parts[i].name;
+    std::printf("watch %-10s fastest point %.3f m/s, deepest contact %.3f mm (%s)\n",
+                s.parts[i].name.c_str(), r.watch.max_speed_m_s, r.watch.max_penetration_m * 1e3,
+                r.watch.deepest_into.c_str());
+    bench::AttemptRecord record;
+    bench::JudgePhysics({{s.parts[i].name, r.watch}}, bounds, &record);
+    EXPECT_FALSE(record.physics_fault) << record.physics_fault_note;
+    EXPECT_GT(r.watch.max_speed_m_s, 0.9);  // it was watched: carried at 1 m/s
   }
 }
 
