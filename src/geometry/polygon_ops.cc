@@ -941,4 +941,71 @@ double MinAreaRectangleYaw(const Polygon& polygon) {
   return best_yaw;
 }
 
+namespace {
+
+// True if every vertex of `a` lies within tol of b's boundary and every vertex of b of a's.
+bool RingsCoincide(const Ring& a, const Ring& b, double tol) {
+  for (const V2& p : a)
+    if (RingBoundaryDistance(b, p) > tol) return false;
+  for (const V2& p : b)
+    if (RingBoundaryDistance(a, p) > tol) return false;
+  return true;
+}
+
+// True if turning `p` by `angle` about `c` maps its outer ring onto itself and every hole onto
+// some hole, within tol.
+bool TurnMapsOntoItself(const Polygon& p, const V2& c, double angle, double tol) {
+  const Eigen::Isometry2d X =
+      Eigen::Translation2d(c) * Eigen::Rotation2Dd(angle) * Eigen::Translation2d(-c);
+  if (!RingsCoincide(Transformed(p.outer, X), p.outer, tol)) return false;
+  for (const Ring& h : p.holes) {
+    const Ring turned = Transformed(h, X);
+    bool found = false;
+    for (const Ring& other : p.holes) found = found || RingsCoincide(turned, other, tol);
+    if (!found) return false;
+  }
+  return true;
+}
+
+// True if every ring lies in an annulus about c no wider than tol (so each ray from c crosses it
+// within tol of where it crosses any turned copy).
+bool RingsRoundAbout(const Polygon& p, const V2& c, double tol) {
+  auto round = [&](const Ring& ring) {
+    double hi = 0;
+    for (const V2& q : ring) hi = std::max(hi, (q - c).norm());
+    return hi - RingBoundaryDistance(ring, c) <= tol && Contains(Polygon{ring, {}}, c);
+  };
+  if (!round(p.outer)) return false;
+  for (const Ring& h : p.holes)
+    if (!round(h)) return false;
+  return true;
+}
+
+}  // namespace
+
+int RotationalSymmetryOrder(const Polygon& outline, double tol_m) {
+  if (!(tol_m >= 0)) {
+    std::ostringstream ss;
+    ss << "RotationalSymmetryOrder: tolerance " << tol_m << " m is negative";
+    throw InputError(ss.str());
+  }
+  if (outline.outer.size() < 3 || Area(outline) <= 0)
+    throw InputError("RotationalSymmetryOrder: the outline has no area");
+  const V2 c = Centroid(outline);
+  if (RingsRoundAbout(outline, c, tol_m)) return 0;
+  for (int n = kMaxSymmetryOrder; n >= 2; --n)
+    if (TurnMapsOntoItself(outline, c, 2 * M_PI / n, tol_m)) return n;
+  return 1;
+}
+
+double AngleModuloSymmetry(double angle_rad, int order) {
+  if (order < 0) {
+    std::ostringstream ss;
+    ss << "AngleModuloSymmetry: symmetry order " << order << " is negative";
+    throw InputError(ss.str());
+  }
+  if (order == 0) return 0.0;
+  return std::remainder(angle_rad, 2 * M_PI / order);
+}
+
 }  // namespace kittwin::geometry

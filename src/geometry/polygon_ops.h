@@ -123,6 +123,19 @@ double MinAreaRectangleYaw(const Polygon& polygon);
 /// than 3 distinct points are returned as they are, sorted.
 Ring ConvexHull(const std::vector<Eigen::Vector2d>& points);
 
+/// The largest n <= kMaxSymmetryOrder such that turning the polygon by 2 pi / n about its area
+/// centroid maps it onto itself, holes included, within `tol_m` (every vertex of each turned ring
+/// within tol_m of the matching ring's boundary, both ways); 1 when no turn does. 0 means
+/// continuous: every ring lies in an annulus about the centroid no wider than tol_m (a cylinder),
+/// so any turn fits. Throws InputError if the polygon has no area or tol_m < 0.
+constexpr int kMaxSymmetryOrder = 64;
+int RotationalSymmetryOrder(const Polygon& outline, double tol_m);
+
+/// `angle_rad` reduced by a symmetry of order `order` (RotationalSymmetryOrder's value): the
+/// representative of angle modulo 2 pi / order nearest 0, in [-pi/order, pi/order]; 0 when
+/// order is 0 (continuous). Order 1 wraps to [-pi, pi]. Throws InputError if order < 0.
+double AngleModuloSymmetry(double angle_rad, int order);
+
 /// A counter-clockwise ring grown outwards by `margin_m` with mitred joins: each vertex pushed
 /// along its corner's bisector by margin_m / cos(half the turn), the cosine clamped at `min_cos`
 /// so a sharp corner moves at most margin_m / min_cos. Fewer than 3 points: returned as they are.

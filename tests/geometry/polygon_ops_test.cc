@@ -336,5 +336,85 @@ TEST(PolygonOpsTest, GrowMitredPushesCornersAlongTheirBisectors) {
   EXPECT_EQ(GrowMitred({{0, 0}, {1, 0}}, 0.1).size(), 2u);
 }
 
+// A regular star with `points` tips at r_tip and valleys at r_valley, turned by `yaw`.
+Ring RegularStar(int points, double r_tip, double r_valley, double yaw = 0.0) {
+  Ring ring;
+  for (int k = 0; k < 2 * points; ++k) {
+    const double a = yaw + M_PI * k / points;
+    const double r = k % 2 == 0 ? r_tip : r_valley;
+    ring.emplace_back(r * std::cos(a), r * std::sin(a));
+  }
+  return ring;
+}
+
+Polygon Moved(const Polygon& p, double x, double y, double yaw) {
+  return Transformed(p, Pose2(x, y, yaw));
+}
+
+TEST(PolygonOpsTest, RotationalSymmetryOrderOfSimpleShapes) {
+  const double tol = 0.0005;
+  EXPECT_EQ(RotationalSymmetryOrder(Polygon{RegularStar(5, 0.032, 0.014), {}}, tol), 5);
+  EXPECT_EQ(RotationalSymmetryOrder(Polygon{Gear(0.030, 0.036, 12), {}}, tol), 12);
+  EXPECT_EQ(RotationalSymmetryOrder(Polygon{LShape(0.07, 0.06, 0.025), {}}, tol), 1);
+  EXPECT_EQ(RotationalSymmetryOrder(Polygon{Square(0, 0, 0.05), {}}, tol), 4);
+  EXPECT_EQ(RotationalSymmetryOrder(Polygon{{{0, 0}, {0.08, 0}, {0.08, 0.03}, {0, 0.03}}, {}}, tol),
+            2);
+  // A hexagon of 20 mm radius is 2.7 mm from round: order 6, not continuous.
+  EXPECT_EQ(RotationalSymmetryOrder(Polygon{Circle(0, 0, 0.020, 6), {}}, tol), 6);
+  // Anywhere in the plane and at any yaw, clockwise or not: the same order.
+  EXPECT_EQ(RotationalSymmetryOrder(Moved(Polygon{RegularStar(5, 0.032, 0.014), {}}, 0.3, -0.2,
+                                          0.7), tol), 5);
+  EXPECT_EQ(RotationalSymmetryOrder(Polygon{Reversed(Gear(0.030, 0.036, 12)), {}}, tol), 12);
+}
+
+TEST(PolygonOpsTest, RotationalSymmetryOrderOfACylinderIsContinuous) {
+  // 64 points on a 40 mm circle are 0.05 mm from round: any turn fits (order 0).
+  EXPECT_EQ(RotationalSymmetryOrder(Polygon{Circle(0.1, 0.2, 0.040, 64), {}}, 0.0005), 0);
+  // A ring (a washer) too; with a tolerance under the chords' sagitta it is the 64-gon it is.
+  const Polygon washer{Circle(0, 0, 0.040, 64), {Reversed(Circle(0, 0, 0.015, 64))}};
+  EXPECT_EQ(RotationalSymmetryOrder(washer, 0.0005), 0);
+  EXPECT_EQ(RotationalSymmetryOrder(washer, 1e-6), 64);
+}
+
+TEST(PolygonOpsTest, RotationalSymmetryOrderCountsTheHoles) {
+  const double tol = 0.0005;
+  const Ring gear = Gear(0.030, 0.036, 12);
+  // A centred square hole keeps 4 of the 12; an off-centre one keeps none; a round one all 12.
+  EXPECT_EQ(RotationalSymmetryOrder(Polygon{gear, {Reversed(Square(0, 0, 0.01))}}, tol), 4);
+  EXPECT_EQ(RotationalSymmetryOrder(Polygon{gear, {Reversed(Square(0.01, 0, 0.006))}}, tol), 1);
+  EXPECT_EQ(RotationalSymmetryOrder(Polygon{gear, {Reversed(Circle(0, 0, 0.01, 48))}}, tol), 12);
+  // Three equal round holes at 120 deg: order 3 of a round plate.
+  Polygon plate{Circle(0, 0, 0.04, 96), {}};
+  for (int k = 0; k < 3; ++k)
+    plate.holes.push_back(Reversed(Circle(0.02 * std::cos(2 * M_PI * k / 3),
+                                          0.02 * std::sin(2 * M_PI * k / 3), 0.005, 12)));
+  EXPECT_EQ(RotationalSymmetryOrder(plate, tol), 3);
+}
+
+TEST(PolygonOpsTest, RotationalSymmetryOrderHonoursTheTolerance) {
+  // A square with one corner pulled out 0.3 mm: a square within 0.5 mm, not within 0.1 mm.
+  Ring sq = Square(0, 0, 0.05);
+  sq[2] += Eigen::Vector2d(0.0003, 0.0);
+  EXPECT_EQ(RotationalSymmetryOrder(Polygon{sq, {}}, 0.0005), 4);
+  EXPECT_EQ(RotationalSymmetryOrder(Polygon{sq, {}}, 0.0001), 1);
+}
+
+TEST(PolygonOpsTest, RotationalSymmetryOrderRejectsBadInput) {
+  EXPECT_THROW(RotationalSymmetryOrder(Polygon{Square(0, 0, 0.05), {}}, -1e-3), InputError);
+  EXPECT_THROW(RotationalSymmetryOrder(Polygon{{{0, 0}, {1, 0}}, {}}, 1e-3), InputError);
+  EXPECT_THROW(RotationalSymmetryOrder(Polygon{{{0, 0}, {1, 0}, {2, 0}}, {}}, 1e-3), InputError);
+}
+
+TEST(PolygonOpsTest, AngleModuloSymmetryTakesTheNearestTurn) {
+  EXPECT_NEAR(AngleModuloSymmetry(2 * M_PI / 5 + 0.01, 5), 0.01, 1e-12);
+  EXPECT_NEAR(AngleModuloSymmetry(-2 * M_PI / 12 * 3 - 0.02, 12), -0.02, 1e-12);
+  EXPECT_NEAR(AngleModuloSymmetry(M_PI / 2 + 0.1, 4), 0.1, 1e-12);
+  EXPECT_NEAR(AngleModuloSymmetry(M_PI / 2 + 0.1, 1), M_PI / 2 + 0.1, 1e-12);
+  EXPECT_NEAR(AngleModuloSymmetry(2 * M_PI - 0.1, 1), -0.1, 1e-12);
+  EXPECT_EQ(AngleModuloSymmetry(1.3, 0), 0.0);
+  EXPECT_LE(std::abs(AngleModuloSymmetry(M_PI / 5 * 0.999, 5)), M_PI / 5);
+  EXPECT_THROW(AngleModuloSymmetry(0.1, -2), InputError);
+}
+
 }  // namespace
 }  // namespace kittwin::geometry
