@@ -41,7 +41,8 @@ void PrintTruth(const scene::Scene& s, serve::ServedTwin& twin) {
     if (pocket < 0) continue;
     const bench::PocketScore p =
         bench::ScoreInPocket(s.parts[i], w.TruePartPose(static_cast<int>(i)), s.box.pockets[pocket],
-                             w.TruePocketPose(pocket), w.options().margin_m);
+                             w.TruePocketPose(pocket), w.options().margin_m,
+                             bench::SymmetryOrderOf(s.parts[i]));
     std::printf("truth: %s %s (position error %.1f mm, angle error %.1f deg)\n",
                 s.parts[i].name.c_str(), p.fully_inside ? "in its pocket" : "NOT in its pocket",
                 p.position_error_m * 1e3, p.angle_error_rad * 180 / M_PI);

@@ -42,7 +42,7 @@ struct AttemptRecord {
   std::vector<double> slip_measured_m;  // centroid shift the task measured, world x,y (empty: none)
   std::vector<double> slip_true_m;      // true shift of the part between the grasps, world x,y
   double position_error_m = -1;  // distance of the part's centroid from the pocket's, -1 unknown
-  double angle_error_rad = 0;    // yaw of the part in the pocket frame, wrapped, |.| <= pi
+  double angle_error_rad = 0;    // yaw in the pocket frame up to the outline's symmetry, |.| <= pi/n
   bool fully_inside = false;     // every footprint corner inside the pocket and the part seated
   FailureCause cause = FailureCause::kOther;
   std::string note;   // free text: the task's status or the error of a broken iteration

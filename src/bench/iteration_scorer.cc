@@ -15,6 +15,7 @@ IterationScorer::IterationScorer(const scene::Scene& scene, physics::World& worl
     : scene_(scene), world_(world), sink_(sink), bounds_(bounds) {
   for (int i = 0; i < world.num_parts(); ++i) start_.push_back(world.TruePartPose(i));
   world_.ResetPartWatches();
+  for (const scene::PartSpec& p : scene.parts) symmetry_.push_back(SymmetryOrderOf(p));
 }
 
 void IterationScorer::OnEvent(TaskEvent e, const task::AttemptReport& a) {
@@ -96,24 +97,36 @@ std::vector<std::string> IterationScorer::Disturbed() const {
   return out;
 }
 
+bool IterationScorer::MatchCorrect(const Eigen::Vector2d& object_centroid_W,
+                                   const Eigen::Vector2d& hole_centroid_W) const {
+  const int part = PartNear(object_centroid_W);
+  return part >= 0 && PocketPartNear(hole_centroid_W) == part;
+}
+
 int IterationScorer::PartOf(const task::AttemptReport& a) const {
+  return PartNear(a.object_centroid_W);
+}
+
+int IterationScorer::HoleOf(const task::AttemptReport& a) const {
+  return a.hole < 0 ? -1 : PocketPartNear(a.hole_centroid_W);
+}
+
+int IterationScorer::PartNear(const Eigen::Vector2d& xy_W) const {
   int best = -1;
   double best_d = 0.05;
   for (size_t i = 0; i < start_.size(); ++i) {
-    const double d = (start_[i].translation().head<2>() - a.object_centroid_W).norm();
+    const double d = (start_[i].translation().head<2>() - xy_W).norm();
     if (d < best_d) best_d = d, best = static_cast<int>(i);
   }
   return best;
 }
 
-int IterationScorer::HoleOf(const task::AttemptReport& a) const {
-  if (a.hole < 0) return -1;
+int IterationScorer::PocketPartNear(const Eigen::Vector2d& xy_W) const {
   int best = -1;
   double best_d = 0.05;
   for (size_t k = 0; k < scene_.box.pockets.size(); ++k) {
     const double d =
-        (world_.TruePocketPose(static_cast<int>(k)).translation().head<2>() - a.hole_centroid_W)
-            .norm();
+        (world_.TruePocketPose(static_cast<int>(k)).translation().head<2>() - xy_W).norm();
     if (d < best_d) best_d = d, best = scene_.box.pockets[k].part;
   }
   return best;
@@ -123,7 +136,7 @@ PocketScore IterationScorer::ScoreOf(int part) const {
   const int pocket = scene::PocketOfPart(scene_, part);
   if (pocket < 0) return PocketScore{};
   return ScoreInPocket(scene_.parts[part], world_.TruePartPose(part), scene_.box.pockets[pocket],
-                       world_.TruePocketPose(pocket), world_.options().margin_m);
+                       world_.TruePocketPose(pocket), world_.options().margin_m, symmetry_[part]);
 }
 
 // The rotation the place needs, from the truth: pocket (ideal part pose) yaw - part yaw.

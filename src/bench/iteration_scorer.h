@@ -31,12 +31,20 @@ class IterationScorer : public task::TaskObserver {
   /// The parts that their attempts placed and that are no longer fully inside their pockets now.
   std::vector<std::string> Disturbed() const;
 
+  /// True if the object seen at `object_centroid_W` was a part (the one nearest, within 5 cm, of
+  /// its start position) and the hole seen at `hole_centroid_W` that part's pocket: the records'
+  /// match_correct, for matches no attempt has tried yet (the overviews' picture).
+  bool MatchCorrect(const Eigen::Vector2d& object_centroid_W,
+                    const Eigen::Vector2d& hole_centroid_W) const;
+
   /// Wall seconds of the attempt that just ended (records' wall_s); 0 when unset.
   std::function<double()> wall_of_attempt;
 
  private:
   int PartOf(const task::AttemptReport& a) const;
   int HoleOf(const task::AttemptReport& a) const;
+  int PartNear(const Eigen::Vector2d& xy_W) const;        // -1 when none within 5 cm
+  int PocketPartNear(const Eigen::Vector2d& xy_W) const;  // the part of that pocket, or -1
   PocketScore ScoreOf(int part) const;  // in its own pocket; a default score when it has none
   void LogTurnNeeded(task::TaskEvent e, int part) const;
   void LogMovedInHand(task::TaskEvent e, int part, const task::AttemptReport& a);
@@ -50,6 +58,7 @@ class IterationScorer : public task::TaskObserver {
   AttemptSink& sink_;
   PhysicsBounds bounds_;
   std::vector<Pose> start_;         // X_WP of every part at the start of the iteration
+  std::vector<int> symmetry_;       // SymmetryOrderOf every part
   std::optional<Pose> X_TP_grasp_;  // the part in the tool frame at the final grasp
   std::vector<int> placed_;         // parts whose attempt succeeded, in attempt order
   Eigen::Vector2d prev_ = Eigen::Vector2d::Zero();

@@ -20,8 +20,14 @@ bool FullyInPocket(const scene::PartSpec& part, const Pose& X_WP, const scene::P
   return inside;
 }
 
+int SymmetryOrderOf(const scene::PartSpec& part) {
+  if (part.rotationally_symmetric) return 0;
+  return geometry::RotationalSymmetryOrder(part.footprint, kSymmetryTolerance_m);
+}
+
 PocketScore ScoreInPocket(const scene::PartSpec& part, const Pose& X_WP,
-                          const scene::Pocket& pocket, const Pose& X_WH, double tolerance_m) {
+                          const scene::Pocket& pocket, const Pose& X_WH, double tolerance_m,
+                          int symmetry_order) {
   PocketScore s;
   const Pose X_HP = X_WH.inverse() * X_WP;  // actual
   s.fully_inside = FullyInPocket(part, X_WP, pocket, X_WH, tolerance_m);
@@ -29,7 +35,7 @@ PocketScore ScoreInPocket(const scene::PartSpec& part, const Pose& X_WP,
   const Pose ideal = pocket.X_HP;
   s.position_error_m = (X_HP.translation().head<2>() - ideal.translation().head<2>()).norm();
   const double yaw = std::remainder(Yaw(X_HP.linear()) - Yaw(ideal.linear()), 2 * M_PI);
-  s.angle_error_rad = part.rotationally_symmetric ? 0.0 : yaw;
+  s.angle_error_rad = geometry::AngleModuloSymmetry(yaw, symmetry_order);
   // The same yaw, centred where a seated part sits.
   const Eigen::Rotation2Dd R(Yaw(ideal.linear()) + yaw);
   bool fits = true;

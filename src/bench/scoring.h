@@ -18,17 +18,28 @@ namespace kittwin::bench {
 struct PocketScore {
   bool fully_inside = false;
   double position_error_m = 0;  // part origin vs where a seated part sits (X_WH * X_HP), xy
-  double angle_error_rad = 0;   // yaw of the part relative to the seated pose, wrapped; 0 if round
+  double angle_error_rad = 0;   // yaw relative to the seated pose, the nearest of the outline's
+                                // symmetric turns: |.| <= pi / order (SymmetryOrderOf); 0 if round
   bool fits_at_this_yaw = false;  // centred at the seated position, would every corner be inside?
   double height_in_pocket_m = 0;  // part bottom relative to the box top (< 0: in the pocket)
 };
 
-/// `X_WP` the part's true pose, `X_WH` its pocket's, `pocket` the pocket spec. A corner counts as
-/// inside when it is within `tolerance_m` of the outline too: the physics world lets bodies
-/// overlap by up to its collision margin (physics.margin_m, 0.5 mm), so a part seated against a
-/// pocket wall can read that much beyond the exact outline.
+/// Tolerance (m) of the symmetry the angle error is reduced by: the loader's roundness check's.
+constexpr double kSymmetryTolerance_m = 0.0005;
+
+/// The order of the part's rotational symmetry: geometry::RotationalSymmetryOrder of its
+/// footprint within kSymmetryTolerance_m (0 = any turn fits, as for a part declared
+/// rotationally_symmetric; 1 = none). Costs up to 64 turns of the outline: compute it once a part.
+int SymmetryOrderOf(const scene::PartSpec& part);
+
+/// `X_WP` the part's true pose, `X_WH` its pocket's, `pocket` the pocket spec, `symmetry_order`
+/// the part's SymmetryOrderOf. A corner counts as inside when it is within `tolerance_m` of the
+/// outline too: the physics world lets bodies overlap by up to its collision margin
+/// (physics.margin_m, 0.5 mm), so a part seated against a pocket wall can read that much beyond
+/// the exact outline. The fit test turns the outline itself, so it needs no symmetry order.
 PocketScore ScoreInPocket(const scene::PartSpec& part, const Pose& X_WP,
-                          const scene::Pocket& pocket, const Pose& X_WH, double tolerance_m = 0.0);
+                          const scene::Pocket& pocket, const Pose& X_WH, double tolerance_m,
+                          int symmetry_order);
 
 /// The placed rule alone (ScoreInPocket(...).fully_inside): every footprint corner inside the
 /// pocket outline, within `tolerance_m`, and not above the box top (z in H <= 0).

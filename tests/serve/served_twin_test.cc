@@ -101,7 +101,7 @@ TEST(ServedTwinTest, KittwinRunDrivesTheServedTwinThroughAWholeIteration) {
   ASSERT_GE(pocket, 0);
   const bench::PocketScore score = bench::ScoreInPocket(
       s.parts[0], w.TruePartPose(0), s.box.pockets[pocket], w.TruePocketPose(pocket),
-      w.options().margin_m);
+      w.options().margin_m, bench::SymmetryOrderOf(s.parts[0]));
   const std::string wire_status = log.attempts[0].note.substr(0, log.attempts[0].note.find(' '));
   EXPECT_EQ(wire_status, in_process.note.substr(0, in_process.note.find(' ')))
       << log.attempts[0].note << " vs " << in_process.note;
