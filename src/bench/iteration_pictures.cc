@@ -1,6 +1,7 @@
 #include "bench/iteration_pictures.h"
 
 #include <cstdio>
+#include <utility>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -31,9 +32,9 @@ cv::Mat ViewBgr(const render::RenderedView& v) {
   return bgr;
 }
 
-IterationPictures::IterationPictures(const vision::Pipeline& pipeline, fs::path run_dir,
+IterationPictures::IterationPictures(const task::VisionPerception& vision, fs::path run_dir,
                                      fs::path picture_dir, bool every)
-    : pipeline_(pipeline),
+    : vision_(vision),
       run_dir_(std::move(run_dir)),
       picture_dir_(std::move(picture_dir)),
       every_(every) {}
@@ -53,13 +54,19 @@ void IterationPictures::SaveDetections(const std::string& step, const PosedFrame
   const vision::ViewKind kind = step.find("hole") != std::string::npos || step == "box_overview"
                                     ? vision::ViewKind::kHoles
                                     : vision::ViewKind::kObjects;
-  const vision::DetectionResult r = pipeline_.Detect(f, kind);
+  const vision::DetectionResult r = vision_.pipeline().Detect(f, kind);
   vision::DrawDetections(bgr, r.detections, r.rejected);
   Save(bgr, name);
 }
 
-void IterationPictures::OnEvent(task::TaskEvent e, const task::AttemptReport& /*a*/) {
-  if (e == task::TaskEvent::kOverviewsDone) DrawOverviews();
+void IterationPictures::OnMatched(const task::TaskReport& overviews) {
+  if (picture_dir_.empty() || !parts_frame_ || !box_frame_) return;
+  const auto detection_of = [this](const task::Blob& b) -> const vision::Detection& {
+    return vision_.DetectionOf(b);
+  };
+  Save(OverviewsMatchesPicture(ColourBgr(parts_frame_->frame), ColourBgr(box_frame_->frame),
+                               overviews, detection_of, verdict),
+       "overviews_matches.png");
 }
 
 void IterationPictures::SavePlacedBox(render::Renderer& renderer,
@@ -87,16 +94,41 @@ void IterationPictures::Save(const cv::Mat& bgr, const std::string& name) {
   if (SavePng(run_dir_ / rel, bgr)) written_.push_back(rel.string());
 }
 
-void IterationPictures::DrawOverviews() {
-  if (picture_dir_.empty() || !parts_frame_ || !box_frame_) return;
-  const auto objects =
-      pipeline_.Detect(*parts_frame_, vision::ViewKind::kObjects).Of(vision::ViewKind::kObjects);
-  const auto holes = pipeline_.Detect(*box_frame_, vision::ViewKind::kHoles, nullptr, 1000)
-                         .Of(vision::ViewKind::kHoles);
-  const auto m = pipeline_.Match(objects, holes, pipeline_.params().match_mode);
-  Save(vision::DrawMatches(ColourBgr(parts_frame_->frame), objects, ColourBgr(box_frame_->frame),
-                           holes, m, false),
-       "overviews_matches.png");
+namespace {
+
+// (object index, hole index) of each object the task gave a hole, in object order.
+std::vector<std::pair<int, int>> DecidedPairs(const task::TaskReport& overviews) {
+  std::vector<std::pair<int, int>> out;
+  for (size_t i = 0; i < overviews.objects.size() && i < overviews.matches.size(); ++i) {
+    const int h = overviews.matches[i];
+    if (h >= 0 && h < static_cast<int>(overviews.holes.size()))
+      out.emplace_back(static_cast<int>(i), h);
+  }
+  return out;
+}
+
+}  // namespace
+
+vision::MatchResult DecidedMatches(const task::TaskReport& overviews) {
+  vision::MatchResult out;
+  for (const auto& [o, h] : DecidedPairs(overviews))
+    out.matches.push_back({overviews.objects[o].id, overviews.holes[h].id, 0.0});
+  return out;
+}
+
+cv::Mat OverviewsMatchesPicture(
+    const cv::Mat& parts_bgr, const cv::Mat& box_bgr, const task::TaskReport& overviews,
+    const std::function<const vision::Detection&(const task::Blob&)>& detection_of,
+    const BlobVerdict& verdict) {
+  std::vector<vision::Detection> objects, holes;
+  for (const task::Blob& b : overviews.objects) objects.push_back(detection_of(b));
+  for (const task::Blob& b : overviews.holes) holes.push_back(detection_of(b));
+  std::vector<vision::MatchVerdict> verdicts;
+  for (const auto& [o, h] : DecidedPairs(overviews))
+    verdicts.push_back(verdict ? verdict(overviews.objects[o], overviews.holes[h])
+                               : vision::MatchVerdict::kUnknown);
+  return vision::DrawMatches(parts_bgr, objects, box_bgr, holes, DecidedMatches(overviews), false,
+                             verdicts);
 }
 
 }  // namespace kittwin::bench

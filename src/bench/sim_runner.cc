@@ -62,6 +62,10 @@ class Observers : public task::TaskObserver {
     a_.OnEvent(e, r);
     b_.OnEvent(e, r);
   }
+  void OnMatched(const task::TaskReport& overviews) override {
+    a_.OnMatched(overviews);
+    b_.OnMatched(overviews);
+  }
   void OnAttempt(const task::AttemptReport& r) override {
     a_.OnAttempt(r);
     b_.OnAttempt(r);
@@ -125,9 +129,12 @@ IterationOutcome SimIterationRunner::Run(int iteration, const fs::path& run_dir,
                   impl_->options.outside_fps);
     cell.clock().AddController([&video](double t) { video->OnStep(t); });
   }
-  IterationPictures pictures(vision.pipeline(), run_dir, picture_dir,
-                             impl_->options.keep_every_picture);
+  IterationPictures pictures(vision, run_dir, picture_dir, impl_->options.keep_every_picture);
   IterationScorer scorer(scene, cell.world(), sink);
+  pictures.verdict = [&scorer](const task::Blob& object, const task::Blob& hole) {
+    return scorer.MatchCorrect(object.centroid_W, hole.centroid_W) ? vision::MatchVerdict::kRight
+                                                                   : vision::MatchVerdict::kWrong;
+  };
   auto attempt_t0 = Clock::now();
   scorer.wall_of_attempt = [&] {
     const double w = Since(attempt_t0);

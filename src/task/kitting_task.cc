@@ -93,6 +93,7 @@ TaskReport KittingTask::Run(Rng& rng, TaskObserver* observer) {
       ports_.perception.Match(report_.objects, report_.holes, p_.order.global_matching);
   report_.matches.resize(report_.objects.size(), -1);
   obstacles_.StartRun();
+  if (ports_.observer) ports_.observer->OnMatched(report_);
   ports_.Event(TaskEvent::kOverviewsDone, setup);
 
   std::vector<int> order = AttemptOrder(report_, rng, p_.order.place_lowest_first);

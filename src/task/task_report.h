@@ -69,6 +69,9 @@ class TaskObserver {
   virtual ~TaskObserver() = default;
   virtual void OnFrame(const std::string& /*step*/, const PosedFrame& /*frame*/) {}
   virtual void OnEvent(TaskEvent /*event*/, const AttemptReport& /*attempt*/) {}
+  /// After the overviews and the matching, just before kOverviewsDone: `overviews` holds the
+  /// objects and holes seen and the hole the task chose for each object (no attempts yet).
+  virtual void OnMatched(const TaskReport& /*overviews*/) {}
   /// After each attempt, before the next begins.
   virtual void OnAttempt(const AttemptReport& /*attempt*/) {}
 };

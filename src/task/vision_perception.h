@@ -30,6 +30,9 @@ class VisionPerception : public Perception {
   const vision::Pipeline& pipeline() const { return pipeline_; }
   /// The detections behind the blobs of the last Objects/Holes call (for pictures).
   const std::vector<vision::Detection>& last_detections() const { return last_; }
+  /// The detection behind a blob this perception returned (its id is the blob's), for pictures.
+  /// Throws std::out_of_range for a blob it did not make.
+  const vision::Detection& DetectionOf(const Blob& blob) const { return by_id_.at(blob.id); }
 
  private:
   std::vector<Blob> Detect(const PosedFrame& frame, vision::ViewKind view);

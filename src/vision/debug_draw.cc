@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <opencv2/imgproc.hpp>
+#include <string>
 
 #include "vision/pca.h"
 
@@ -53,9 +54,49 @@ void DrawDetections(cv::Mat& img, const std::vector<Detection>& dets,
   }
 }
 
+namespace {
+
+const cv::Scalar kBlack(0, 0, 0), kWhite(255, 255, 255), kMagenta(255, 40, 255);
+
+// A closed outline as a black band with a `col` core; dashed: the core every other 8 px only.
+void DrawOutline(cv::Mat& img, const std::vector<cv::Point>& c, const cv::Scalar& col, bool dashed) {
+  const std::vector<std::vector<cv::Point>> rings{c};
+  cv::polylines(img, rings, true, kBlack, 5, cv::LINE_AA);
+  if (!dashed) {
+    cv::polylines(img, rings, true, col, 2, cv::LINE_AA);
+    return;
+  }
+  double run = 0;
+  for (size_t i = 0; i < c.size(); ++i) {
+    const cv::Point2d a = c[i], b = c[(i + 1) % c.size()];
+    const double len = cv::norm(b - a);
+    for (double t = 0; t < len; t += 1.0, run += 1.0)
+      if (std::fmod(run, 16.0) < 8.0) {
+        const cv::Point2d p = a + (b - a) * (t / std::max(len, 1e-9));
+        const cv::Point2d q = a + (b - a) * (std::min(t + 1.0, len) / std::max(len, 1e-9));
+        cv::line(img, p, q, col, 2, cv::LINE_AA);
+      }
+  }
+}
+
+// Text with a black halo, readable on any background.
+void DrawLabel(cv::Mat& img, const std::string& text, cv::Point at, const cv::Scalar& col) {
+  cv::putText(img, text, at, cv::FONT_HERSHEY_SIMPLEX, 0.5, kBlack, 4, cv::LINE_AA);
+  cv::putText(img, text, at, cv::FONT_HERSHEY_SIMPLEX, 0.5, col, 1, cv::LINE_AA);
+}
+
+const Detection* FindDetection(const std::vector<Detection>& v, int id) {
+  for (const auto& d : v)
+    if (d.id == id) return &d;
+  return nullptr;
+}
+
+}  // namespace
+
 cv::Mat DrawMatches(const cv::Mat& obj_img, const std::vector<Detection>& objects,
                     const cv::Mat& hole_img, const std::vector<Detection>& holes,
-                    const MatchResult& m, bool same_image) {
+                    const MatchResult& m, bool same_image,
+                    const std::vector<MatchVerdict>& verdicts) {
   cv::Mat canvas;
   cv::Point hole_shift(0, 0);
   if (same_image) {
@@ -64,29 +105,33 @@ cv::Mat DrawMatches(const cv::Mat& obj_img, const std::vector<Detection>& object
     cv::hconcat(obj_img, hole_img, canvas);
     hole_shift = {obj_img.cols, 0};
   }
-  auto find = [](const std::vector<Detection>& v, int id) -> const Detection* {
-    for (const auto& d : v)
-      if (d.id == id) return &d;
-    return nullptr;
-  };
+  bool any_known = false;
   for (size_t k = 0; k < m.matches.size(); ++k) {
-    const Detection* o = find(objects, m.matches[k].object);
-    const Detection* h = find(holes, m.matches[k].hole);
+    const Detection* o = FindDetection(objects, m.matches[k].object);
+    const Detection* h = FindDetection(holes, m.matches[k].hole);
     if (!o || !h) continue;
-    const cv::Scalar col = Palette(static_cast<int>(k));
+    const MatchVerdict v = k < verdicts.size() ? verdicts[k] : MatchVerdict::kUnknown;
+    any_known = any_known || v != MatchVerdict::kUnknown;
+    const cv::Scalar col = v == MatchVerdict::kRight   ? kWhite
+                           : v == MatchVerdict::kWrong ? kMagenta
+                                                       : Palette(static_cast<int>(k));
     std::vector<cv::Point> hc = h->contour;
     for (auto& p : hc) p += hole_shift;
-    cv::polylines(canvas, std::vector<std::vector<cv::Point>>{o->contour}, true, col, 2);
-    cv::polylines(canvas, std::vector<std::vector<cv::Point>>{hc}, true, col, 2);
+    DrawOutline(canvas, o->contour, col, v == MatchVerdict::kWrong);
+    DrawOutline(canvas, hc, col, v == MatchVerdict::kWrong);
     const cv::Point co(cvRound(o->centroid_px.x), cvRound(o->centroid_px.y));
     const cv::Point ch = cv::Point(cvRound(h->centroid_px.x), cvRound(h->centroid_px.y)) + hole_shift;
-    // Labels by snprintf: "o" + std::to_string() trips GCC 12's false -Wrestrict (PR 105329).
-    char label[24];
-    std::snprintf(label, sizeof(label), "o%d", o->id);
-    cv::putText(canvas, label, co + cv::Point(4, -4), cv::FONT_HERSHEY_PLAIN, 1.0, col, 1);
-    std::snprintf(label, sizeof(label), "h%d", h->id);
-    cv::putText(canvas, label, ch + cv::Point(4, -4), cv::FONT_HERSHEY_PLAIN, 1.0, col, 1);
     if (same_image) cv::line(canvas, co, ch, col, 1);
+    // Labels by snprintf: "o" + std::to_string() trips GCC 12's false -Wrestrict (PR 105329).
+    char label[32];
+    std::snprintf(label, sizeof(label), "%zu", k + 1);
+    DrawLabel(canvas, label, co + cv::Point(-5, 5), col);
+    if (v == MatchVerdict::kWrong) std::snprintf(label, sizeof(label), "%zu wrong", k + 1);
+    DrawLabel(canvas, label, ch + cv::Point(-5, 5), col);
+  }
+  if (any_known) {
+    DrawLabel(canvas, "white: right match", {8, canvas.rows - 30}, kWhite);
+    DrawLabel(canvas, "magenta, dashed: wrong match", {8, canvas.rows - 10}, kMagenta);
   }
   return canvas;
 }

@@ -21,12 +21,19 @@ cv::Scalar Palette(int i);
 void DrawDetections(cv::Mat& bgr, const std::vector<Detection>& detections,
                     const std::vector<Rejection>& rejected);
 
-/// Matched pairs in one colour each, with "o<id>" / "h<id>" labels; `same_image` draws lines
-/// between object and hole centres. The object picture is left, the hole picture right when
-/// they differ.
+/// What the caller knows of a matched pair (the pipeline does not know which part is which).
+enum class MatchVerdict { kUnknown, kRight, kWrong };
+
+/// Matched pairs, numbered 1, 2, ... in `matches`' order at the object's and the hole's centre;
+/// each outline a black band under a coloured core, so it shows on any part, table or box.
+/// By `verdicts` (one per match; missing ones unknown): right pairs white, wrong ones magenta and
+/// dashed with "wrong" by the hole's number (a legend says so), unknown ones a colour per pair.
+/// `same_image` draws lines between object and hole centres. The object picture is left, the
+/// hole picture right when they differ.
 cv::Mat DrawMatches(const cv::Mat& objects_bgr, const std::vector<Detection>& objects,
                     const cv::Mat& holes_bgr, const std::vector<Detection>& holes,
-                    const MatchResult& matches, bool same_image);
+                    const MatchResult& matches, bool same_image,
+                    const std::vector<MatchVerdict>& verdicts = {});
 
 /// Principal axes of each detection (major red, minor blue), "no axis" for round ones.
 void DrawPca(cv::Mat& bgr, const std::vector<Detection>& detections, const CameraIntrinsics& K,

@@ -8,6 +8,7 @@ kittwin_add_test(attempt_record_test SOURCES attempt_record_test.cc DEPS kittwin
 kittwin_add_test(results_log_test SOURCES results_log_test.cc DEPS kittwin_bench)
 kittwin_add_test(summary_test SOURCES summary_test.cc DEPS kittwin_bench)
 kittwin_add_test(scoring_test SOURCES scoring_test.cc DEPS kittwin_bench)
+kittwin_add_test(iteration_pictures_test SOURCES iteration_pictures_test.cc DEPS kittwin_bench)
 kittwin_add_test(timed_ports_test SOURCES timed_ports_test.cc DEPS kittwin_bench)
 kittwin_add_test(svg_plot_test SOURCES svg_plot_test.cc DEPS kittwin_bench)
 kittwin_add_test(progress_test SOURCES progress_test.cc DEPS kittwin_bench)

@@ -517,5 +517,31 @@ TEST(KittingTask, AnObjectWithoutAHoleIsSkipped) {
   EXPECT_EQ(no_hole, 1);
 }
 
+
+// The observer is told the task's own matches once, after the overviews and before any attempt.
+TEST(KittingTask, TheObserverIsToldTheMatchesBeforeTheFirstAttempt) {
+  struct Recorder : TaskObserver {
+    std::vector<TaskReport> matched;
+    int attempts_before = -1, attempts = 0;
+    void OnMatched(const TaskReport& overviews) override {
+      matched.push_back(overviews);
+      attempts_before = attempts;
+    }
+    void OnAttempt(const AttemptReport&) override { ++attempts; }
+  } recorder;
+  Fixture f;
+  const StrategyParams p = StrategyParams::FromParamSet("paper", {});
+  KittingTask task(f.cell, p, f.Hw(), f.perception, f.motion);
+  Rng rng(1);
+  const TaskReport r = task.Run(rng, &recorder);
+  ASSERT_EQ(recorder.matched.size(), 1u);
+  EXPECT_EQ(recorder.attempts_before, 0);
+  EXPECT_EQ(recorder.matched[0].matches, r.matches);
+  ASSERT_EQ(recorder.matched[0].objects.size(), r.objects.size());
+  for (size_t i = 0; i < r.objects.size(); ++i)
+    EXPECT_EQ(recorder.matched[0].objects[i].id, r.objects[i].id);
+  EXPECT_TRUE(recorder.matched[0].attempts.empty());
+}
+
 }  // namespace
 }  // namespace kittwin::task
