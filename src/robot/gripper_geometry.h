@@ -25,4 +25,12 @@ FingerEnvelope FingerEnvelopeOf(const RobotModel& gripper, double p_from, double
                                 GripperMode mode = GripperMode::kBasic,
                                 const std::string& tool_link = "tool_point");
 
+/// The free gap (m) along the tool x axis between finger A's phalanges (x > 0) and those of
+/// fingers B and C (x < 0) at finger position `p` in `mode`, over the slab of the tool frame
+/// z_from <= z <= z_to (the collision boxes cut by the slab, exact; links "finger_*" but their
+/// palm-fixed base links "*_link_0"): the widest part that passes between the fingers there.
+/// InputError when the model has no link `tool_link` or no finger reaches into the slab.
+double FingerOpeningOf(const RobotModel& gripper, double p, GripperMode mode, double z_from,
+                       double z_to, const std::string& tool_link = "tool_point");
+
 }  // namespace kittwin::robot

@@ -10,7 +10,8 @@
 namespace kittwin::scene {
 
 /// One part entry: name, outline_mm (+ holes_mm) and height_mm, or mesh + mesh_unit; mass_g,
-/// friction, rotationally_symmetric; optional description.
+/// friction, rotationally_symmetric; optional description and family (the generated
+/// family it was drawn from, PartSpec::family).
 PartSpec ReadPartEntry(const YamlReader& entry);
 
 /// A non-empty list of part entries with distinct names.

@@ -104,6 +104,7 @@ PartSpec ReadPartEntry(const YamlReader& e) {
   const std::string name = e.String("name");
   if (name.empty()) e.Fail("name", "is empty");
   e.StringOr("description", "");
+  const std::string family = e.StringOr("family", "");
   const double mass_kg = e.Double("mass_g", 0.1, 20000.0) / 1000.0;
   const double friction = e.Double("friction", 0.05, 2.0);
   const bool symmetric = e.Bool("rotationally_symmetric");
@@ -139,6 +140,7 @@ PartSpec ReadPartEntry(const YamlReader& e) {
     part = MakePartFromOutline(name, outline, height_m, mass_kg, friction, symmetric, context);
     part.source = e.file();
   }
+  part.family = family;
   e.RejectUnknown();
   return part;
 }

@@ -32,6 +32,7 @@ struct PartSpec {
   geometry::TriangleMesh mesh;          // visual mesh in P
   std::vector<geometry::ConvexPrism> pieces;
   std::filesystem::path source;  // the outline file or mesh it came from
+  std::string family;            // optional `family:` of its entry (generated sets), else ""
 };
 
 /// One pocket of the kitting box. Frame H: origin at the pocket outline's centroid, at the box's
@@ -111,6 +112,7 @@ struct Scene {
   Pose X_WR = Pose::Identity();  // robot base in W (identity: W is the base frame)
   std::filesystem::path arm_urdf, gripper_urdf;
   std::vector<PartSpec> parts;
+  std::filesystem::path part_set_file;  // the part-set file the parts came from ("" inline)
   BoxSpec box;
   Area parts_area, box_area;
   CameraSpec camera;
@@ -129,9 +131,13 @@ struct Scene {
 /// file's directory. The stage sections are flattened to dotted keys (their consumers check).
 Scene LoadScene(const std::filesystem::path& path);
 
-/// Loads a scene but does not require the URDF files to exist (tests of scenes alone).
+/// Loads a scene but does not require the URDF files to exist (tests of scenes alone); or with
+/// another part set than the scene's (`part_set` non-empty: its parts replace the scene's
+/// part_set or parts, the box is generated for them; a missing file throws InputError naming
+/// option --parts).
 struct LoadOptions {
   bool require_urdfs = true;
+  std::filesystem::path part_set;
 };
 Scene LoadScene(const std::filesystem::path& path, const LoadOptions& options);
 
