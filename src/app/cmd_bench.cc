@@ -24,7 +24,9 @@ RunFn SetupBench(CLI::App& app) {
   bench::AddBenchOptions(app, *cli, {"paper", "improved"});
   return [cli]() -> int {
 #ifdef KITTWIN_HAVE_SIM_BENCH
-    scene::Scene s = scene::LoadScene(cli->scene);
+    scene::LoadOptions lo;
+    lo.part_set = cli->parts;
+    scene::Scene s = scene::LoadScene(cli->scene, lo);
     bench::CheckOverridesAreRead(s, cli->strategy, cli->set);
     bench::ApplyOverrides(s, cli->set);
     const uint64_t seed = cli->seed.value_or(s.seed);

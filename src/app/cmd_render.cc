@@ -23,7 +23,7 @@ namespace kittwin::app {
 namespace {
 
 struct RenderArgs {
-  std::string scene;
+  std::string scene, parts;
   uint64_t iteration = 0;
   std::string view;
   std::string camera_pose;
@@ -55,7 +55,9 @@ Pose ParseCameraPose(const std::string& text) {
 }
 
 int Run(const RenderArgs& a) {
-  const scene::Scene scene = scene::LoadScene(a.scene);
+  scene::LoadOptions lo;
+  lo.part_set = a.parts;
+  const scene::Scene scene = scene::LoadScene(a.scene, lo);
   if (a.view.empty() == a.camera_pose.empty())
     throw InputError(
         "render: give exactly one of --view NAME or --camera-pose x,y,z,roll,pitch,yaw");
@@ -131,6 +133,7 @@ int Run(const RenderArgs& a) {
 RunFn Setup(CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
   app.add_option("--scene", args->scene, "Scene file (YAML)")->required();
+  app.add_option("--parts", args->parts, "Part-set file to run the cell with instead of the scene's (the box is made for it)");
   app.add_option("--seed", args->iteration,
                  "Benchmark iteration N whose layout is rendered (default 0)");
   app.add_option("--view", args->view, "A named view of the scene (e.g. parts_overview)");

@@ -35,7 +35,7 @@ namespace kittwin::app {
 namespace {
 
 struct RunCli {
-  std::string scene, out, strategy = "paper", score = "task";
+  std::string scene, parts, out, strategy = "paper", score = "task";
   std::optional<uint64_t> seed;
   int iteration = 0;
   double fps = 5;
@@ -128,6 +128,7 @@ int Ffmpeg(const std::string& args) {
 RunFn SetupRun(CLI::App& app) {
   auto cli = std::make_shared<RunCli>();
   app.add_option("--scene", cli->scene, "Scene file (YAML)")->required();
+  app.add_option("--parts", cli->parts, "Part-set file to run the cell with instead of the scene's (the box is made for it)");
   app.add_option("--out", cli->out, "Result directory")->required();
   app.add_option("--seed", cli->seed, "Seed (default: the scene's)");
   app.add_option("--iteration", cli->iteration, "Which iteration's layout (as in kittwin bench)")
@@ -145,7 +146,9 @@ RunFn SetupRun(CLI::App& app) {
       ->check(CLI::IsMember({"task", "ask"}));
   return [cli]() -> int {
 #ifdef KITTWIN_HAVE_SIM_BENCH
-    scene::Scene s = scene::LoadScene(cli->scene);
+    scene::LoadOptions lo;
+    lo.part_set = cli->parts;
+    scene::Scene s = scene::LoadScene(cli->scene, lo);
     bench::ApplyOverrides(s, cli->set);
     const uint64_t seed = cli->seed.value_or(s.seed);
     const int i = cli->iteration;

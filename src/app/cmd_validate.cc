@@ -35,12 +35,16 @@ RunFn Setup(CLI::App& app) {
   auto file = std::make_shared<std::string>();
   auto strategy = std::make_shared<std::string>();
   auto seed_text = std::make_shared<std::string>();
+  auto parts = std::make_shared<std::string>();
   app.add_option("--scene", *file, "Scene file (YAML)")->required();
+  app.add_option("--parts", *parts, "Part-set file to run the cell with instead of the scene's (the box is made for it)");
   app.add_option("--strategy", *strategy, "Check for this strategy only (default: both)")
       ->check(CLI::IsMember({"paper", "improved"}));
   app.add_option("--seed", *seed_text, "Check the layout of this seed (default: the scene's)");
-  return [file, strategy, seed_text]() {
-    const scene::Scene s = scene::LoadScene(*file);
+  return [file, strategy, seed_text, parts]() {
+    scene::LoadOptions lo;
+    lo.part_set = *parts;
+    const scene::Scene s = scene::LoadScene(*file, lo);
     const uint64_t seed = seed_text->empty() ? s.seed : bench::ParseSeed(*seed_text);
     std::printf("scene %s (%s): seed %llu, %d iterations, backend %s\n", s.name.c_str(),
                 s.file.string().c_str(), static_cast<unsigned long long>(s.seed), s.iterations,
@@ -52,7 +56,8 @@ RunFn Setup(CLI::App& app) {
     const Eigen::Vector3d t = s.table.X_WT.translation();
     std::printf("table: %.2f x %.2f x %.3f m, top centre (%.3f, %.3f, %.3f) m\n",
                 s.table.size_m.x(), s.table.size_m.y(), s.table.size_m.z(), t.x(), t.y(), t.z());
-    std::printf("parts (%zu):\n", s.parts.size());
+    std::printf("parts (%zu, %s):\n", s.parts.size(),
+                s.part_set_file.empty() ? "inline" : s.part_set_file.string().c_str());
     for (const scene::PartSpec& p : s.parts) {
       const geometry::PrincipalAxes ax = geometry::ComputePrincipalAxes(p.footprint);
       const Eigen::AlignedBox2d b = geometry::Bounds(p.footprint);

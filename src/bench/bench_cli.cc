@@ -21,6 +21,8 @@ uint64_t ParseSeed(const std::string& text) {
 
 void AddBenchOptions(CLI::App& app, BenchCli& cli, const std::vector<std::string>& strategies) {
   app.add_option("--scene", cli.scene, "Scene file (YAML)")->required();
+  app.add_option("--parts", cli.parts,
+                 "Part-set file to run the cell with instead of the scene's (the box is made for it)");
   app.add_option("--iterations", cli.iterations, "Iterations (default: the scene's, else 50)");
   app.add_option("--seed", cli.seed, "Seed of the run (default: the scene's)")
       ->check(CLI::Validator(
@@ -63,6 +65,10 @@ BenchOptions MakeBenchOptions(const BenchCli& cli, const RunInfo& info, const st
                    "--iterations", std::to_string(info.iterations),
                    "--seed",       std::to_string(info.seed),
                    "--strategy",   info.strategy};
+  if (!cli.parts.empty()) {
+    o.worker_args.push_back("--parts");
+    o.worker_args.push_back(cli.parts);
+  }
   for (const auto& s : cli.set) {
     o.worker_args.push_back("--set");
     o.worker_args.push_back(s);

@@ -13,6 +13,7 @@ namespace kittwin::bench {
 
 struct BenchCli {
   std::string scene;
+  std::string parts;                 // another part set than the scene's (--parts FILE)
   std::optional<int> iterations;     // default: the scene's
   std::optional<uint64_t> seed;      // default: the scene's
   std::string strategy = "paper";

@@ -268,15 +268,15 @@ DrawnShape Thin(Rng& rng) {
 }
 
 // near_duplicate: a pair of the same area and height whose Hu moments nearly tie: a rounded
-// rectangle (40-90 x 30-70 mm) and its twin 2-5 % longer and as much narrower with other
-// corners, or a convex polygon and its twin with every corner moved 1-2 mm; the twin is scaled
+// rectangle (40-90 x 30-70 mm) and its twin 1-3 % longer and as much narrower with other
+// corners, or a convex polygon and its twin with every corner moved 0.7-1.5 mm; the twin is scaled
 // to the first one's area.
 std::vector<DrawnShape> NearDuplicate(const PartLimits& l, Rng& rng) {
   DrawnShape a, b;
   a.height_mm = b.height_mm = Height(rng);
   if (rng.Uniform(0, 1) < 0.5) {
     const double w = rng.Uniform(40, 90), h = rng.Uniform(30, std::min({70.0, w, MaxMinor(l) - 5}));
-    const double e = rng.Uniform(0.02, 0.05);
+    const double e = rng.Uniform(0.01, 0.03);
     a.outline_mm.outer = RoundedRect(w, h, rng.Uniform(2, 8));
     b.outline_mm.outer = RoundedRect(w * (1 + e), h / (1 + e), rng.Uniform(2, 8));
     a.description = Fmt("rounded rectangle %.1f x %.1f mm", w, h);
@@ -284,7 +284,7 @@ std::vector<DrawnShape> NearDuplicate(const PartLimits& l, Rng& rng) {
   } else {
     a = Convex(rng);
     a.height_mm = b.height_mm;
-    const double m = rng.Uniform(1, 2);
+    const double m = rng.Uniform(0.7, 1.5);
     std::vector<Eigen::Vector2d> pts;
     for (const Eigen::Vector2d& p : a.outline_mm.outer) {
       const double t = rng.Uniform(0, 2 * M_PI);

@@ -105,7 +105,9 @@ std::string ReportMarkdown(const RunInfo& info, const RunLog& log, const ojson& 
   const auto& parts = info.part_names;
   const ojson& pp = sm["per_part"];
   s << "# kittwin benchmark: " << info.scene_name << "\n\n"
-    << "Scene `" << info.scene << "`, strategy `" << info.strategy << "`, seed " << info.seed
+    << "Scene `" << info.scene << "`"
+    << (info.part_set.empty() ? "" : ", parts `" + info.part_set + "`") << ", strategy `"
+    << info.strategy << "`, seed " << info.seed
     << ", " << sm["iterations"].get<int>() << " of " << info.iterations << " iterations complete, "
     << sm["attempts"].get<int>() << " attempts";
   if (sm["broken_iterations"].get<int>() > 0) {

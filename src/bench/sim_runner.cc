@@ -33,6 +33,7 @@ RunInfo RunInfoForScene(const scene::Scene& scene, const std::string& scene_arg,
   info.strategy = strategy;
   info.iterations = iterations;
   for (const auto& p : scene.parts) info.part_names.push_back(p.name);
+  info.part_set = scene.part_set_file.string();
   return info;
 }
 

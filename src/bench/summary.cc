@@ -18,6 +18,7 @@ ojson RunInfo::ToJson() const {
   j["strategy"] = strategy;
   j["iterations"] = iterations;
   j["parts"] = part_names;
+  j["part_set"] = part_set;
   return j;
 }
 
@@ -30,6 +31,7 @@ RunInfo RunInfo::FromJson(const nlohmann::json& j, const std::string& where) {
     r.strategy = j.at("strategy").get<std::string>();
     r.iterations = j.at("iterations").get<int>();
     r.part_names = j.at("parts").get<std::vector<std::string>>();
+    r.part_set = j.value("part_set", std::string());  // absent in results written before it
   } catch (const nlohmann::json::exception& e) {
     throw InputError(where + ": not a run description: " + e.what());
   }
@@ -47,6 +49,7 @@ std::string RunInfo::Difference(const RunInfo& o) const {
            ")";
   }
   if (part_names != o.part_names) return "parts";
+  if (part_set != o.part_set) return "part_set ('" + part_set + "' vs '" + o.part_set + "')";
   return "";
 }
 
@@ -193,6 +196,7 @@ ojson Summarize(const RunInfo& info, const RunLog& log) {
   ojson j;
   j["scene"] = info.scene;
   j["scene_name"] = info.scene_name;
+  j["part_set"] = info.part_set;
   j["strategy"] = info.strategy;
   j["seed"] = info.seed;
   j["iterations_requested"] = info.iterations;

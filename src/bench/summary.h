@@ -20,6 +20,7 @@ struct RunInfo {
   std::string strategy;
   int iterations = 0;      // requested (all shards together)
   std::vector<std::string> part_names;  // scene order
+  std::string part_set;  // the part-set file the parts came from (--parts or the scene's; "" inline)
 
   nlohmann::ordered_json ToJson() const;
   static RunInfo FromJson(const nlohmann::json& j, const std::string& where);

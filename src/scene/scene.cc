@@ -130,8 +130,18 @@ Scene LoadScene(const std::filesystem::path& path, const LoadOptions& options) {
                      ": (top level): required key 'part_set' (a part-set file) or "
                      "'parts' (a list) is missing");
   }
-  if (root.Has("part_set")) {
-    s.parts = LoadPartSet(root.ExistingFile("part_set"));
+  if (!options.part_set.empty()) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(options.part_set, ec))
+      throw InputError("option --parts: value '" + options.part_set.string() +
+                       "' is not a readable file");
+    root.Touch("part_set");
+    root.Touch("parts");
+    s.part_set_file = options.part_set;
+    s.parts = LoadPartSet(options.part_set);
+  } else if (root.Has("part_set")) {
+    s.part_set_file = root.ExistingFile("part_set").lexically_normal();
+    s.parts = LoadPartSet(s.part_set_file);
   } else {
     s.parts = ReadPartList(root.Sequence("parts"));
   }

@@ -28,3 +28,6 @@ kittwin_add_test(compare_test SOURCES compare_test.cc DEPS kittwin_bench)
 if(TARGET kittwin)
   add_dependencies(compare_test kittwin)
 endif()
+if(TARGET kittwin_sim)  # the generator is built with the simulated cell's sources
+  kittwin_add_test(part_generator_test SOURCES part_generator_test.cc DEPS kittwin_bench)
+endif()

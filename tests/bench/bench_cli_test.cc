@@ -28,6 +28,21 @@ TEST(BenchCli, ParsesAndBuildsWorkerArguments) {
   EXPECT_EQ(o.worker_args, want);
 }
 
+TEST(BenchCli, WorkersGetTheSamePartSet) {
+  CLI::App app;
+  BenchCli cli;
+  AddBenchOptions(app, cli, {"paper", "improved"});
+  app.parse("--scene s.yaml --parts gen/p.yaml --out d --jobs 2", false);
+  RunInfo info;
+  info.scene = "s.yaml";
+  info.iterations = 2;
+  info.strategy = cli.strategy;
+  const std::vector<std::string> want = {"bench",    "--scene", "s.yaml",  "--iterations",
+                                         "2",        "--seed",  "0",       "--strategy",
+                                         "paper",    "--parts", "gen/p.yaml"};
+  EXPECT_EQ(MakeBenchOptions(cli, info).worker_args, want);
+}
+
 TEST(BenchCli, RejectsBadValues) {
   CLI::App app;
   BenchCli cli;

@@ -47,5 +47,24 @@ TEST(GripperGeometryTest, UnknownToolLinkIsAnInputError) {
   EXPECT_THROW(FingerEnvelopeOf(Gripper(), 0, 255, GripperMode::kBasic, "no_such_link"), InputError);
 }
 
+TEST(GripperGeometryTest, TheOpenHandsGapNarrowsAsTheFingersClose) {
+  const double reach = FingerEnvelopeOf(Gripper(), 0, 0).reach_m;
+  const double open = FingerOpeningOf(Gripper(), 0, GripperMode::kBasic, reach - 0.04, reach);
+  std::printf("open hand: %.1f mm between finger A and fingers B, C over its lowest 40 mm\n",
+              open * 1000);
+  // Finger A's base sits 45.5 mm from the axis on one side, B and C's on the other; open, the
+  // tips lean out, so the gap is wider than the 91 mm between the bases less the phalanges.
+  EXPECT_GT(open, 0.06);
+  EXPECT_LT(open, 0.25);
+  double last = open;
+  for (int p : {60, 120, 180}) {
+    const double r = FingerEnvelopeOf(Gripper(), p, p).reach_m;
+    const double gap = FingerOpeningOf(Gripper(), p, GripperMode::kBasic, r - 0.02, r);
+    EXPECT_LT(gap, last) << p;
+    last = gap;
+  }
+  EXPECT_THROW(FingerOpeningOf(Gripper(), 0, GripperMode::kBasic, 1.0, 1.1), InputError);
+}
+
 }  // namespace
 }  // namespace kittwin::robot

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include "common/error.h"
 #include "geometry/mesh_builders.h"
@@ -104,6 +106,23 @@ TEST(PartsTest, PaperSetMatchesTheIssue) {
   EXPECT_NEAR(ax4.minor_width_m / ax4.major_width_m, ax7.minor_width_m / ax7.major_width_m, 0.05);
   EXPECT_GT(geometry::Area(by_name["No.4"]->footprint) / geometry::Area(by_name["No.7"]->footprint),
             1.25);
+}
+
+TEST(PartsTest, TheFamilyKeyIsOptional) {
+  const std::filesystem::path file =
+      std::filesystem::path(KITTWIN_BINARY_DIR) / "tests" / "parts_test_family.yaml";
+  std::ofstream(file) << "parts:\n"
+                         "  - name: a\n    family: gear\n    height_mm: 20\n    mass_g: 20\n"
+                         "    friction: 0.45\n    rotationally_symmetric: false\n"
+                         "    outline_mm: [[0, 0], [40, 0], [40, 30], [0, 30]]\n"
+                         "  - name: b\n    height_mm: 20\n    mass_g: 20\n"
+                         "    friction: 0.45\n    rotationally_symmetric: false\n"
+                         "    outline_mm: [[0, 0], [40, 0], [40, 30], [0, 30]]\n";
+  const std::vector<PartSpec> parts = LoadPartSet(file);
+  ASSERT_EQ(parts.size(), 2u);
+  EXPECT_EQ(parts[0].family, "gear");
+  EXPECT_EQ(parts[1].family, "");
+  for (const PartSpec& p : LoadPartSet("assets/parts/paper_set.yaml")) EXPECT_EQ(p.family, "");
 }
 
 TEST(PartsTest, RoundnessOfACircleAndOfASquare) {
