@@ -53,7 +53,14 @@ int Check(const PartsArgs& a) {
   const std::vector<scene::PartSpec> parts = scene::LoadPartSet(a.file);
   const bench::PartLimits limits = bench::LimitsFromScene(scene::LoadScene(a.scene), a.strategy);
   PrintLimits(limits);
-  const std::vector<bench::PartRefusal> refused = bench::CheckPartSet(parts, limits);
+  std::vector<bench::PartRefusal> refused = bench::CheckPartSet(parts, limits);
+  try {  // the scene's own checks with this set: its box in box_area, each part in parts_area
+    scene::LoadOptions lo;
+    lo.part_set = a.file;
+    scene::LoadScene(a.scene, lo);
+  } catch (const InputError& e) {
+    refused.push_back({"(the set)", "", std::string("in the cell of ") + a.scene + ": " + e.what()});
+  }
   for (const bench::PartRefusal& f : refused)
     std::printf("refused %s: %s\n", f.name.c_str(), f.reason.c_str());
   std::printf("%s: %zu parts, %zu refused\n", a.file.c_str(), parts.size(), refused.size());
