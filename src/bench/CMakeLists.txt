@@ -8,7 +8,7 @@ if(TARGET kittwin_scene)  # the scoring rules need the scene's parts and pockets
   list(APPEND KITTWIN_BENCH_DEPS kittwin_scene kittwin_geometry)
 endif()
 if(TARGET kittwin_scene AND TARGET kittwin_vision)  # a suite's part features, report, files
-  list(APPEND KITTWIN_BENCH_SOURCES suite_report.cc)
+  list(APPEND KITTWIN_BENCH_SOURCES part_features.cc suite_report.cc)
   list(APPEND KITTWIN_BENCH_DEPS kittwin_scene kittwin_geometry kittwin_vision)
 endif()
 if(TARGET kittwin_sim AND TARGET kittwin_task AND TARGET kittwin_scene

@@ -25,6 +25,7 @@ if(TARGET kittwin_real_test_sim_peers AND EXISTS ${PROJECT_SOURCE_DIR}/src/bench
   add_dependencies(real_runner_test kittwin)
 endif()
 if(EXISTS ${PROJECT_SOURCE_DIR}/src/bench/suite_report.cc AND TARGET kittwin_vision)
+  kittwin_add_test(part_features_test SOURCES part_features_test.cc DEPS kittwin_bench)
   kittwin_add_test(suite_report_test SOURCES suite_report_test.cc DEPS kittwin_bench)
 endif()
 kittwin_add_test(compare_test SOURCES compare_test.cc DEPS kittwin_bench)
