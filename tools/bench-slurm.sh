@@ -4,6 +4,8 @@
 #   tools/bench-slurm.sh submit SHARDS OUT [kittwin bench options, without --shard/--out/--jobs]
 #       submits `sbatch --array=0-(SHARDS-1)` of this script, then the merge after all succeed.
 #   (Slurm runs this script itself as `bench-slurm.sh task SHARDS OUT ...` and `... merge SHARDS OUT`.)
+#   tools/bench-slurm.sh suite submit SHARDS OUT [kittwin suite options, without --shard/--out]
+#       the same for a suite's sets (`kittwin suite --shard`, merged by `kittwin suite --merge`).
 #
 # Environment: KITTWIN (the program, default build/kittwin next to this script); extra sbatch
 # options in SBATCH_ARGS (e.g. "--partition=cpu --time=01:00:00"), given last so that they win.
@@ -17,9 +19,16 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 # Under sbatch the script is a copy in the spool directory: KITTWIN must then be absolute.
 kittwin=${KITTWIN:-$here/../build/kittwin}
+command=bench
+self=("$0")
+if [ "${1:-}" = suite ]; then
+  command=suite
+  self=("$0" suite)
+  shift
+fi
 mode=${1:-}
 if [ $# -lt 3 ]; then
-  sed -n '2,10p' "$0" >&2
+  sed -n '2,12p' "$0" >&2
   exit 2
 fi
 shards=$2
@@ -34,12 +43,12 @@ case "$mode" in
     # shellcheck disable=SC2086
     array=$(sbatch --parsable --open-mode=append --output="$out/logs/task-%A_%a.log" \
       ${SBATCH_ARGS:-} --array=0-$((shards - 1)) \
-      --export=ALL,KITTWIN="$kittwin_abs" "$0" task "$shards" "$out" "$@")
+      --export=ALL,KITTWIN="$kittwin_abs" "${self[@]}" task "$shards" "$out" "$@")
     array=${array%%;*}  # --parsable prints "id" or "id;cluster"
     # shellcheck disable=SC2086
     merge=$(sbatch --parsable --open-mode=append --output="$out/logs/merge-%j.log" \
       --kill-on-invalid-dep=yes ${SBATCH_ARGS:-} --dependency=afterok:"$array" \
-      --export=ALL,KITTWIN="$kittwin_abs" "$0" merge "$shards" "$out")
+      --export=ALL,KITTWIN="$kittwin_abs" "${self[@]}" merge "$shards" "$out")
     merge=${merge%%;*}
     echo "bench-slurm: submitted array $array ($shards shards) and its merge $merge into $out" ;;
   task)
@@ -47,13 +56,16 @@ case "$mode" in
     # --resume: a requeued task continues where it was cut. Broken iterations (exit code 3) are
     # a result, not a failed task: the merge counts them and exits 3.
     rc=0
-    "$kittwin" bench "$@" --progress lines --resume --shard "$k/$shards" --out "$out/shard-$k" ||
+    "$kittwin" "$command" "$@" --progress lines --resume --shard "$k/$shards" --out "$out/shard-$k" ||
       rc=$?
     [ "$rc" -eq 3 ] && rc=0
     exit "$rc" ;;
   merge)
     dirs=()
     for k in $(seq 0 $((shards - 1))); do dirs+=("$out/shard-$k"); done
+    if [ "$command" = suite ]; then
+      exec "$kittwin" suite --merge "${dirs[@]}" --out "$out"
+    fi
     exec "$kittwin" merge "${dirs[@]}" --out "$out" ;;
   *)
     echo "bench-slurm: first argument must be submit, task or merge" >&2

@@ -8,20 +8,16 @@ if(TARGET kittwin_scene)  # the scoring rules need the scene's parts and pockets
   list(APPEND KITTWIN_BENCH_DEPS kittwin_scene kittwin_geometry)
 endif()
 if(TARGET kittwin_scene AND TARGET kittwin_vision)  # a suite's part features, report, files
-  list(APPEND KITTWIN_BENCH_SOURCES part_features.cc suite_report.cc)
+  list(APPEND KITTWIN_BENCH_SOURCES part_features.cc suite_report.cc suite_files.cc suite_runner.cc)
   list(APPEND KITTWIN_BENCH_DEPS kittwin_scene kittwin_geometry kittwin_vision)
 endif()
 if(TARGET kittwin_sim AND TARGET kittwin_task AND TARGET kittwin_scene
    AND EXISTS ${PROJECT_SOURCE_DIR}/src/sim/sim_camera.cc)
   list(APPEND KITTWIN_BENCH_SOURCES cell_from_scene.cc scene_check.cc timed_ports.cc
        iteration_pictures.cc iteration_scorer.cc outside_video.cc sim_runner.cc real_runner.cc
-       part_generator.cc part_families.cc)
+       part_generator.cc part_families.cc sim_suite.cc)
   list(APPEND KITTWIN_BENCH_DEPS kittwin_sim kittwin_task kittwin_scene kittwin_vision
        kittwin_render kittwin_geometry kittwin_robot kittwin_mesh_io)
-endif()
-if("sim_runner.cc" IN_LIST KITTWIN_BENCH_SOURCES AND "suite_files.cc" IN_LIST KITTWIN_BENCH_SOURCES
-   AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/part_generator.cc)
-  list(APPEND KITTWIN_BENCH_SOURCES suite_runner.cc)
 endif()
 if(TARGET kittwin_real AND "cell_from_scene.cc" IN_LIST KITTWIN_BENCH_SOURCES)
   list(APPEND KITTWIN_BENCH_DEPS kittwin_real)
@@ -33,6 +29,6 @@ endif()
 if("sim_runner.cc" IN_LIST KITTWIN_BENCH_SOURCES)
   target_compile_definitions(kittwin_bench PUBLIC KITTWIN_HAVE_SIM_BENCH=1)
 endif()
-if("suite_runner.cc" IN_LIST KITTWIN_BENCH_SOURCES)
+if("sim_suite.cc" IN_LIST KITTWIN_BENCH_SOURCES)
   target_compile_definitions(kittwin_bench PUBLIC KITTWIN_HAVE_SUITE=1)
 endif()

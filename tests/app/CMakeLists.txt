@@ -9,6 +9,9 @@ if(TARGET kittwin)
   kittwin_add_test(cmd_parts_test SOURCES cmd_parts_test.cc cli_case.cc DEPS kittwin_common
                    LABELS integration)
   add_dependencies(cmd_parts_test kittwin)
+  kittwin_add_test(cmd_suite_test SOURCES cmd_suite_test.cc cli_case.cc DEPS kittwin_common
+                   LABELS integration)
+  add_dependencies(cmd_suite_test kittwin)
 endif()
 if(TARGET kittwin_serve AND TARGET kittwin_replay AND EXISTS ${PROJECT_SOURCE_DIR}/src/serve/served_twin.cc)
   kittwin_add_test(cmd_hw_test SOURCES cmd_hw_test.cc DEPS kittwin_serve kittwin_replay

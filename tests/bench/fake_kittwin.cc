@@ -1,5 +1,6 @@
-// TEST ONLY: a stand-in for the kittwin program with the same `bench` and `merge` command lines,
-// whose iterations are SyntheticRunner's. Lets the tests run the real worker, shard, resume and
+// TEST ONLY: a stand-in for the kittwin program with the same `bench`, `merge` and `suite` command
+// lines (suite: --scene, --sets, --set-seed, --iterations, --shard, --out, --progress, --resume,
+// --merge), whose iterations are SyntheticRunner's and sets SyntheticSetRunner's. Lets the tests run the real worker, shard, resume and
 // GNU parallel paths in seconds. Its output is never a result.
 #include <cstdio>
 #include <fstream>
@@ -7,6 +8,8 @@
 #include "bench/bench_cli.h"
 #include "common/error.h"
 #include "synthetic_runner.h"
+#include "synthetic_suite.h"
+#include "bench/suite_files.h"
 
 int main(int argc, char** argv) {
   using namespace kittwin;
@@ -23,6 +26,19 @@ int main(int argc, char** argv) {
   bench::MergeOptions mo;
   m->add_flag("--force", mo.force);
   m->add_flag("--partial", mo.partial);
+  CLI::App* s = app.add_subcommand("suite", "synthetic suite");
+  bench::SuiteOptions so;
+  std::string shard = "0/1", progress;
+  std::vector<std::string> merge;
+  s->add_option("--scene", so.info.scene);
+  s->add_option("--sets", so.info.sets);
+  s->add_option("--set-seed", so.info.set_seed);
+  s->add_option("--iterations", so.info.iterations);
+  s->add_option("--shard", shard);
+  s->add_option("--out", so.out_dir)->required();
+  s->add_option("--progress", progress);
+  s->add_flag("--resume", so.resume);
+  s->add_option("--merge", merge);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -30,6 +46,15 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
+    if (s->parsed() && !merge.empty()) {
+      return bench::MergeSuites({merge.begin(), merge.end()}, so.out_dir);
+    }
+    if (s->parsed()) {
+      so.shard = bench::ParseShard(shard);
+      so.progress = bench::ProgressMode::kQuiet;
+      bench::testing::SyntheticSetRunner runner;
+      return bench::RunSuite(so, runner);
+    }
     if (m->parsed()) {
       std::vector<std::filesystem::path> p(dirs.begin(), dirs.end());
       return bench::MergeRuns(p, out, mo);
