@@ -82,7 +82,8 @@ double VisionPerception::HoleRotation(const Blob& object, const Blob& hole, bool
       kDebug,
       "ICP " << vision::ToString(robust ? vision::IcpMode::kRobust : vision::IcpMode::kPaper)
              << ": " << r.angle_rad * 180 / M_PI << " deg, rms " << r.rms_m * 1000 << " mm, spread "
-             << r.spread_m * 1000 << " mm" << (r.symmetric ? ", symmetric" : ""));
+             << r.spread_m * 1000 << " mm" << (r.symmetric ? ", symmetric" : "")
+             << (r.inner_points > 0 ? ", with the holes' outlines" : ""));
   return r.symmetric ? 0.0 : r.angle_rad;
 }
 

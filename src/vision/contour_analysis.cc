@@ -25,6 +25,19 @@ ContourAnalysis::Params ContourAnalysis::Params::Read(const ParamSet& s) {
   return p;
 }
 
+namespace {
+// Pixels of a traced outline on the plane z = plane_z (pixels whose ray misses it are left out).
+std::vector<Eigen::Vector3d> OnPlane(const std::vector<cv::Point>& outline,
+                                     const CameraIntrinsics& K, const Pose& X_WC, double plane_z) {
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(outline.size());
+  for (const auto& p : outline) {
+    if (auto w = IntersectHorizontalPlane(K, X_WC, p.x, p.y, plane_z)) out.push_back(*w);
+  }
+  return out;
+}
+}  // namespace
+
 double PolygonArea(const std::vector<Eigen::Vector3d>& c) {
   double a = 0;
   for (size_t i = 0, n = c.size(); i < n; ++i) {
@@ -55,10 +68,7 @@ Detection ContourAnalysis::Describe(const std::vector<cv::Point>& outline,
   d.view = view;
   d.contour = outline;
   d.plane_z_W = plane_z;
-  d.contour_W.reserve(outline.size());
-  for (const auto& p : outline) {
-    if (auto w = IntersectHorizontalPlane(K, X_WC, p.x, p.y, plane_z)) d.contour_W.push_back(*w);
-  }
+  d.contour_W = OnPlane(outline, K, X_WC, plane_z);
   const cv::Moments m = cv::moments(outline);
   if (std::abs(m.m00) > 0) {
     d.centroid_px = {m.m10 / m.m00, m.m01 / m.m00};
@@ -141,6 +151,10 @@ ContourAnalysis::Result ContourAnalysis::Analyse(const std::vector<Candidate>& c
     const double plane = view == ViewKind::kObjects ? c.h_in : c.h_out;
     Detection d = Describe(c.outline, K, X_WC, view, plane);
     d.step_m = c.step();
+    for (const auto& in : c.inner) {
+      std::vector<Eigen::Vector3d> w = OnPlane(in, K, X_WC, plane);
+      if (w.size() >= 3) d.inner_W.push_back(std::move(w));
+    }
     if (d.area_m2 < p_.min_area_m2) {
       ss << "area " << d.area_m2 * 1e6 << " mm^2";
       reject(c, "too_small", ss.str());

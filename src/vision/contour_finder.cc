@@ -30,6 +30,31 @@ double Median(std::vector<double>& v) {
 
 }  // namespace
 
+void ContourFinder::RefinedOutline(const cv::Mat1b& feature, cv::Point offset,
+                                   Candidate& cand) const {
+  // RETR_CCOMP: level 1 = the feature's outer borders (the same traces RETR_EXTERNAL gives),
+  // level 2 = the holes in them.
+  std::vector<std::vector<cv::Point>> fc;
+  std::vector<cv::Vec4i> hierarchy;
+  cv::findContours(feature, fc, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE, offset);
+  double best = 0;
+  int best_i = -1;
+  for (size_t j = 0; j < fc.size(); ++j) {
+    if (hierarchy[j][3] >= 0) continue;
+    const double a = std::abs(cv::contourArea(fc[j]));
+    if (a > best) {
+      best = a;
+      best_i = static_cast<int>(j);
+    }
+  }
+  if (best_i < 0) return;
+  for (int h = hierarchy[best_i][2]; h >= 0; h = hierarchy[h][0]) {
+    if (std::abs(cv::contourArea(fc[h])) >= p_.min_region_px) cand.inner.push_back(std::move(fc[h]));
+  }
+  cand.outline = std::move(fc[best_i]);
+  cand.refined = true;
+}
+
 ContourFinder::Params ContourFinder::Params::Read(const ParamSet& s) {
   Params p;
   p.band_px = s.Int("band_px", p.band_px, 1, 20);
@@ -186,21 +211,7 @@ std::vector<Candidate> ContourFinder::Find(const cv::Mat1b& edges, const cv::Mat
         cv::bitwise_and(closed, unknown, closed);
         cv::bitwise_or(feature, closed, feature);
       }
-      std::vector<std::vector<cv::Point>> fc;
-      cv::findContours(feature, fc, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE, roi.tl());
-      double best = 0;
-      int best_i = -1;
-      for (size_t j = 0; j < fc.size(); ++j) {
-        const double a = std::abs(cv::contourArea(fc[j]));
-        if (a > best) {
-          best = a;
-          best_i = static_cast<int>(j);
-        }
-      }
-      if (best_i >= 0) {
-        cand.outline = std::move(fc[best_i]);
-        cand.refined = true;
-      }
+      RefinedOutline(feature, roi.tl(), cand);
     }
     out.push_back(std::move(cand));
   }

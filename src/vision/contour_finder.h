@@ -4,7 +4,8 @@
 // raised region (a part: the "objects" view) from a sunk one (a pocket: the "holes" view). A
 // candidate of the view's kind gets a refined outline: the pixels above (objects) or below
 // (holes) a threshold near the feature's top, traced with cv::findContours. Rules that drop
-// candidates live in ContourAnalysis; this stage only measures.
+// candidates live in ContourAnalysis; this stage only measures. The refined outline keeps its
+// holes (RETR_CCOMP): the inner outlines of a part with a through-hole, or of a pocket's pin.
 #pragma once
 
 #include <opencv2/core/mat.hpp>
@@ -19,6 +20,9 @@ namespace kittwin::vision {
 struct Candidate {
   std::vector<cv::Point> region;   // boundary of the region the edges enclose, pixels
   std::vector<cv::Point> outline;  // refined outline (empty when not refined), pixels
+  // Holes of the refined outline of at least min_region_px pixels (what the feature's top
+  // encloses and does not reach: a part's through-hole, a pin standing in a pocket), pixels.
+  std::vector<std::vector<cv::Point>> inner;
   double h_in = 0, h_out = 0;      // median world height just inside / just outside, m
   int n_in = 0, n_out = 0;         // valid kept samples in the two bands
   double kept_in = 0, kept_out = 0;  // fraction of band pixels that survived the range filter
@@ -60,6 +64,9 @@ class ContourFinder {
   const Params& params() const { return p_; }
 
  private:
+  // The largest outer border of the refined feature mask (its pixels offset by `offset`) into
+  // cand.outline, and its holes of at least min_region_px pixels into cand.inner.
+  void RefinedOutline(const cv::Mat1b& feature, cv::Point offset, Candidate& cand) const;
   Params p_;
 };
 

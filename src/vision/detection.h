@@ -22,6 +22,9 @@ struct Detection {
   ViewKind view = ViewKind::kObjects;
   std::vector<cv::Point> contour;          // refined outline, pixels, closed (last != first)
   std::vector<Eigen::Vector3d> contour_W;  // the outline's pixels on the feature plane, W, m
+  // The outline's holes (a part's through-hole, a pocket's pin) on the same plane, W, m. The
+  // area, moments and axis are the outer outline's alone.
+  std::vector<std::vector<Eigen::Vector3d>> inner_W;
   cv::Point2d centroid_px;                 // from the contour's image moments
   Eigen::Vector3d centroid_W = Eigen::Vector3d::Zero();  // centroid_px back-projected, W, m
   double plane_z_W = 0;   // height of the feature plane (part top / plate top), W, m

@@ -251,14 +251,101 @@ class NearestGrid {
   std::vector<Eigen::Vector2d> samples_;
 };
 
+// Nearest points on a few closed loops (the inner outlines: a through-hole, a pin) by trying
+// every segment: they are short (tens of samples each), unlike the outer outline with its grid.
+class NearestLoops {
+ public:
+  NearestLoops() = default;
+  explicit NearestLoops(const std::vector<std::vector<Eigen::Vector2d>>& loops) {
+    for (const auto& l : loops) {
+      for (size_t i = 0; i < l.size(); ++i) {
+        const Eigen::Vector2d e = l[(i + 1) % l.size()] - l[i];
+        const double len2 = e.squaredNorm();
+        segs_.push_back({l[i], e, len2 > 0 ? 1.0 / len2 : 0.0});
+      }
+    }
+  }
+  bool empty() const { return segs_.empty(); }
+  // `normal` (if given): the unit direction from the nearest point to p, or the segment's
+  // normal when p lies on it.
+  Eigen::Vector2d Nearest(const Eigen::Vector2d& p, Eigen::Vector2d* normal = nullptr) const {
+    Eigen::Vector2d best = segs_[0].a;
+    double bd = std::numeric_limits<double>::infinity();
+    size_t best_k = 0;
+    for (size_t k = 0; k < segs_.size(); ++k) {
+      const Seg& s = segs_[k];
+      const double t = std::clamp((p - s.a).dot(s.e) * s.inv_len2, 0.0, 1.0);
+      const Eigen::Vector2d q = s.a + t * s.e;
+      const double d = (q - p).squaredNorm();
+      if (d < bd) {
+        bd = d;
+        best = q;
+        best_k = k;
+      }
+    }
+    if (normal) {
+      const Eigen::Vector2d& e = segs_[best_k].e;
+      *normal = bd > 1e-18 ? Eigen::Vector2d((p - best) / std::sqrt(bd))
+                           : Eigen::Vector2d(Eigen::Vector2d(-e.y(), e.x()).normalized());
+    }
+    return best;
+  }
+
+ private:
+  struct Seg {
+    Eigen::Vector2d a, e;
+    double inv_len2;
+  };
+  std::vector<Seg> segs_;
+};
+
+// The inner outlines' part of the fit: the object's inner samples (centred as its outer cloud)
+// against the hole's inner loops. Empty (src empty) when either side has none.
+struct InnerFit {
+  std::vector<Eigen::Vector2d> src;
+  NearestLoops target;
+  std::vector<Eigen::Vector2d> target_points;  // the loops' samples (for the pictures)
+  bool empty() const { return src.empty() || target.empty(); }
+};
+
+// The InnerFit of the object's loops (each shrunk by `shrink`, as its region is grown) and the
+// hole's, resampled every `step` and centred on cs and ct (the outer clouds' centroids).
+InnerFit MakeInnerFit(const std::vector<std::vector<Eigen::Vector2d>>& object_inner,
+                      const std::vector<std::vector<Eigen::Vector2d>>& hole_inner, double shrink,
+                      double step, const Eigen::Vector2d& cs, const Eigen::Vector2d& ct) {
+  InnerFit f;
+  for (const auto& loop : object_inner) {
+    if (loop.size() < 3) continue;
+    const std::vector<Eigen::Vector2d> r = ResampleClosed(ShrinkOutline(loop, shrink), step);
+    if (r.size() < 3) continue;
+    for (const auto& p : r) f.src.push_back(p - cs);
+  }
+  std::vector<std::vector<Eigen::Vector2d>> loops;
+  for (const auto& loop : hole_inner) {
+    if (loop.size() < 3) continue;
+    std::vector<Eigen::Vector2d> r = ResampleClosed(loop, step);
+    if (r.size() < 3) continue;
+    for (auto& p : r) {
+      p -= ct;
+      f.target_points.push_back(p);
+    }
+    loops.push_back(std::move(r));
+  }
+  f.target = NearestLoops(loops);
+  if (f.empty()) f = InnerFit{};
+  return f;
+}
+
 Eigen::Matrix2d Rot(double a) {
   Eigen::Matrix2d R;
   R << std::cos(a), -std::sin(a), std::sin(a), std::cos(a);
   return R;
 }
 
+// RMS nearest-point distance of the moved source: the outer samples to the grid's outline and,
+// with `inner` (not empty), the inner samples to the hole's inner loops, all points alike.
 double Rms(const std::vector<Eigen::Vector2d>& src, const NearestGrid& g, const Eigen::Matrix2d& R,
-           const Eigen::Vector2d& t) {
+           const Eigen::Vector2d& t, const InnerFit* inner = nullptr) {
   thread_local std::vector<Eigen::Vector2d> moved, near;
   moved.resize(src.size());
   near.resize(src.size());
@@ -266,7 +353,15 @@ double Rms(const std::vector<Eigen::Vector2d>& src, const NearestGrid& g, const 
   g.NearestMany(moved.data(), static_cast<int>(src.size()), near.data());
   double s = 0;
   for (size_t i = 0; i < src.size(); ++i) s += (moved[i] - near[i]).squaredNorm();
-  return std::sqrt(s / static_cast<double>(src.size()));
+  size_t n = src.size();
+  if (inner && !inner->empty()) {
+    for (const Eigen::Vector2d& p : inner->src) {
+      const Eigen::Vector2d m = R * p + t;
+      s += (m - inner->target.Nearest(m)).squaredNorm();
+    }
+    n += inner->src.size();
+  }
+  return std::sqrt(s / static_cast<double>(n));
 }
 
 struct Run {
@@ -317,9 +412,10 @@ Run RunIcp(const std::vector<Eigen::Vector2d>& src, const NearestGrid& g, double
 // fixed points as RunIcp, reached in a few iterations instead of a slow tangential creep; the
 // robust mode's starts lie near their minimum already (sweep minima, PCA). Stops when an
 // iteration turns less than tol and moves less than tol_m (10 micrometres by default).
+// `inner` (not empty): its points' rows join the outer ones'.
 Run RunPointToLine(const std::vector<Eigen::Vector2d>& src, const NearestGrid& g, double angle0,
                    const Eigen::Vector2d& t0, int max_iterations, double tol, double tol_m,
-                   std::vector<Eigen::Vector2d>& moved) {
+                   std::vector<Eigen::Vector2d>& moved, const InnerFit* inner = nullptr) {
   Run r;
   r.angle = angle0;
   r.t = t0;
@@ -347,6 +443,17 @@ Run RunPointToLine(const std::vector<Eigen::Vector2d>& src, const NearestGrid& g
       A += a * a.transpose();
       b += a * res;
     }
+    if (inner && !inner->empty()) {
+      for (const Eigen::Vector2d& p : inner->src) {
+        const Eigen::Vector2d m = R * p + r.t;
+        Eigen::Vector2d n;
+        const Eigen::Vector2d q = inner->target.Nearest(m, &n);
+        const Eigen::Vector2d d = m - c;
+        const Eigen::Vector3d a(n.y() * d.x() - n.x() * d.y(), n.x(), n.y());
+        A += a * a.transpose();
+        b += a * n.dot(m - q);
+      }
+    }
     // A little damping keeps a flat direction (a round outline's rotation) from blowing up.
     A.diagonal().array() += 1e-9 * (A.trace() + 1e-12);
     const Eigen::Vector3d x = A.ldlt().solve(-b);
@@ -358,8 +465,39 @@ Run RunPointToLine(const std::vector<Eigen::Vector2d>& src, const NearestGrid& g
     r.iterations = it + 1;
     if (std::abs(da) < tol && dt.norm() < tol_m) break;
   }
-  r.rms = Rms(src, g, Rot(r.angle), r.t);
+  r.rms = Rms(src, g, Rot(r.angle), r.t, inner);
   return r;
+}
+
+// The angles ICP starts from: paper, 0 alone; robust, the sweep's best `robust_starts` local
+// minima, the PCA axes' difference both ways, and 0.
+std::vector<double> Starts(IcpMode mode, const std::vector<double>& sweep, int robust_starts,
+                           const std::vector<Eigen::Vector2d>& object_W,
+                           const std::vector<Eigen::Vector2d>& hole_W) {
+  std::vector<double> starts;
+  if (mode == IcpMode::kPaper) {
+    starts.push_back(0.0);
+  } else {
+    // Local minima of the sweep, best first.
+    std::vector<int> minima;
+    const int n = static_cast<int>(sweep.size());
+    for (int k = 0; k < n; ++k) {
+      if (sweep[k] <= sweep[(k + n - 1) % n] && sweep[k] <= sweep[(k + 1) % n]) minima.push_back(k);
+    }
+    std::sort(minima.begin(), minima.end(), [&](int a, int b) { return sweep[a] < sweep[b]; });
+    for (int i = 0; i < std::min<int>(robust_starts, minima.size()); ++i) {
+      starts.push_back(WrapPi(2 * M_PI * minima[i] / n));
+    }
+    // PCA: the difference of principal axes, both ways.
+    const Pca pca;
+    const Axis ao = pca.Compute(object_W), ah = pca.Compute(hole_W);
+    if (ao.has_axis && ah.has_axis) {
+      starts.push_back(WrapPi(ah.angle_rad - ao.angle_rad));
+      starts.push_back(WrapPi(ah.angle_rad - ao.angle_rad + M_PI));
+    }
+    starts.push_back(0.0);
+  }
+  return starts;
 }
 
 }  // namespace
@@ -459,6 +597,44 @@ std::vector<Eigen::Vector2d> GrowOutline(const std::vector<Eigen::Vector2d>& pol
   return out;
 }
 
+std::vector<Eigen::Vector2d> ShrinkOutline(const std::vector<Eigen::Vector2d>& poly, double delta,
+                                           double cell) {
+  if (poly.size() < 3 || delta <= 0) return poly;
+  Eigen::Vector2d lo = poly[0], hi = poly[0];
+  for (const auto& p : poly) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const double margin = 4 * cell;
+  const Eigen::Vector2d origin = lo - Eigen::Vector2d::Constant(margin);
+  const int cols = static_cast<int>((hi.x() - lo.x() + 2 * margin) / cell) + 2;
+  const int rows = static_cast<int>((hi.y() - lo.y() + 2 * margin) / cell) + 2;
+  if (static_cast<double>(cols) * rows > 4e6) return poly;  // absurd sizes: leave as is
+  std::vector<cv::Point> px;
+  px.reserve(poly.size());
+  for (const auto& p : poly) {
+    px.emplace_back(cvRound((p.x() - origin.x()) / cell), cvRound((p.y() - origin.y()) / cell));
+  }
+  cv::Mat1b inside = cv::Mat1b::zeros(rows, cols), shrunk;
+  cv::fillPoly(inside, std::vector<std::vector<cv::Point>>{px}, cv::Scalar(255));
+  // Cells whose disc of radius delta lies inside: an erosion by that disc.
+  const int R = static_cast<int>(std::floor(delta / cell));
+  cv::erode(inside, shrunk, cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * R + 1, 2 * R + 1}),
+            {-1, -1}, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(shrunk, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  if (contours.empty()) return {};
+  size_t best = 0;
+  for (size_t i = 1; i < contours.size(); ++i)
+    if (contours[i].size() > contours[best].size()) best = i;
+  std::vector<Eigen::Vector2d> out;
+  out.reserve(contours[best].size());
+  for (const auto& c : contours[best]) {
+    out.emplace_back(origin.x() + c.x * cell, origin.y() + c.y * cell);
+  }
+  return out;
+}
+
 std::vector<Eigen::Vector2d> ResampleClosed(const std::vector<Eigen::Vector2d>& poly, double step) {
   std::vector<Eigen::Vector2d> out;
   const size_t n = poly.size();
@@ -479,7 +655,9 @@ std::vector<Eigen::Vector2d> ResampleClosed(const std::vector<Eigen::Vector2d>& 
 }
 
 IcpResult Icp::Align(const std::vector<Eigen::Vector2d>& object_W,
-                     const std::vector<Eigen::Vector2d>& hole_W, IcpMode mode) const {
+                     const std::vector<Eigen::Vector2d>& hole_W, IcpMode mode,
+                     const std::vector<std::vector<Eigen::Vector2d>>& object_inner,
+                     const std::vector<std::vector<Eigen::Vector2d>>& hole_inner) const {
   IcpResult res;
   if (object_W.size() < 3 || hole_W.size() < 3) {
     res.rms_m = std::numeric_limits<double>::infinity();
@@ -492,6 +670,15 @@ IcpResult Icp::Align(const std::vector<Eigen::Vector2d>& object_W,
   for (auto& p : src) p -= cs;
   for (auto& p : tgt) p -= ct;
   const NearestGrid grid(tgt, std::max(0.5 * p_.sample_step_m, 2e-4));
+  // robust: the outlines' holes too where both sides have some (a through-hole over its
+  // pocket's pin tells apart the turns a symmetric outer outline leaves open).
+  InnerFit inner, sweep_inner;
+  if (mode == IcpMode::kRobust && !object_inner.empty() && !hole_inner.empty()) {
+    inner = MakeInnerFit(object_inner, hole_inner, p_.grow_m, p_.sample_step_m, cs, ct);
+    sweep_inner.target = inner.target;
+    for (size_t i = 0; i < inner.src.size(); i += 3) sweep_inner.src.push_back(inner.src[i]);
+    res.inner_points = static_cast<int>(inner.src.size());
+  }
 
   // The fit error over a sweep of angles (centroids aligned): its spread tells symmetry. The
   // sweep only ranks angles and gives the spread, so it uses every third source point (points
@@ -502,42 +689,23 @@ IcpResult Icp::Align(const std::vector<Eigen::Vector2d>& object_W,
   std::vector<double> sweep(p_.sweep_steps);
   double lo = std::numeric_limits<double>::infinity(), hi = 0;
   for (int k = 0; k < p_.sweep_steps; ++k) {
-    sweep[k] = Rms(sweep_src, grid, Rot(2 * M_PI * k / p_.sweep_steps), Eigen::Vector2d::Zero());
+    sweep[k] = Rms(sweep_src, grid, Rot(2 * M_PI * k / p_.sweep_steps), Eigen::Vector2d::Zero(),
+                   &sweep_inner);
     lo = std::min(lo, sweep[k]);
     hi = std::max(hi, sweep[k]);
   }
   res.spread_m = hi - lo;
   res.source = src;
   res.target = tgt;
+  res.source.insert(res.source.end(), inner.src.begin(), inner.src.end());
+  res.target.insert(res.target.end(), inner.target_points.begin(), inner.target_points.end());
   if (res.spread_m < p_.symmetric_tol_m) {
     res.symmetric = true;
     res.angle_rad = 0;
-    res.rms_m = Rms(src, grid, Eigen::Matrix2d::Identity(), Eigen::Vector2d::Zero());
+    res.rms_m = Rms(src, grid, Eigen::Matrix2d::Identity(), Eigen::Vector2d::Zero(), &inner);
     return res;
   }
-  std::vector<double> starts;
-  if (mode == IcpMode::kPaper) {
-    starts.push_back(0.0);
-  } else {
-    // Local minima of the sweep, best first.
-    std::vector<int> minima;
-    const int n = p_.sweep_steps;
-    for (int k = 0; k < n; ++k) {
-      if (sweep[k] <= sweep[(k + n - 1) % n] && sweep[k] <= sweep[(k + 1) % n]) minima.push_back(k);
-    }
-    std::sort(minima.begin(), minima.end(), [&](int a, int b) { return sweep[a] < sweep[b]; });
-    for (int i = 0; i < std::min<int>(p_.robust_starts, minima.size()); ++i) {
-      starts.push_back(WrapPi(2 * M_PI * minima[i] / n));
-    }
-    // PCA: the difference of principal axes, both ways.
-    const Pca pca;
-    const Axis ao = pca.Compute(object_W), ah = pca.Compute(hole_W);
-    if (ao.has_axis && ah.has_axis) {
-      starts.push_back(WrapPi(ah.angle_rad - ao.angle_rad));
-      starts.push_back(WrapPi(ah.angle_rad - ao.angle_rad + M_PI));
-    }
-    starts.push_back(0.0);
-  }
+  const std::vector<double> starts = Starts(mode, sweep, p_.robust_starts, object_W, hole_W);
   // paper: point-to-point ICP from 0; robust: point-to-line from every start. The lowest error
   // wins; ties: the smallest rotation.
   const double tie_m = 0.05 * p_.symmetric_tol_m + 1e-5;
@@ -555,7 +723,7 @@ IcpResult Icp::Align(const std::vector<Eigen::Vector2d>& object_W,
                       ? RunIcp(src, grid, a0, Eigen::Vector2d::Zero(), p_.max_iterations,
                                p_.tolerance_rad, moved, near)
                       : RunPointToLine(src, grid, a0, Eigen::Vector2d::Zero(), p_.max_iterations,
-                                       p_.line_tolerance_rad, p_.line_tolerance_m, moved);
+                                       p_.line_tolerance_rad, p_.line_tolerance_m, moved, &inner);
     ++res.starts;
     const bool better = r.rms < best.rms - tie_m ||
                         (r.rms < best.rms + tie_m && std::abs(r.angle) < std::abs(best.angle));

@@ -10,6 +10,9 @@
 //           over angle, point-to-line ICP (Gauss-Newton on the same error: the same minima in a
 //           few iterations) from the best minima and from the PCA axes, keeping the lowest error
 //           (ties: the smallest rotation).
+// robust, with holes on both sides (Detection::inner_W: a part's through-hole, its pocket's pin):
+//           their outlines join the fit, the object's shrunk by grow_m, every point alike, so an
+//           outer outline that fits at several turns (a hexagon) is told apart by its hole.
 // Both modes flag an outline whose fit error is flat in angle (spread below symmetric_tol_m) as
 // symmetric and return angle 0: a round part must not make the arm spin.
 #pragma once
@@ -33,6 +36,7 @@ struct IcpResult {
   bool symmetric = false;
   int iterations = 0;     // of the winning run
   int starts = 0;
+  int inner_points = 0;   // the object's hole samples in the fit (robust, holes on both sides)
   std::vector<Eigen::Vector2d> source, target;  // the centred clouds (for the pictures)
 };
 
@@ -57,8 +61,12 @@ class Icp {
   Icp() = default;
   explicit Icp(Params p) : p_(p) {}
   /// Outlines as W xy polygons (m). Fewer than 3 points each: a zero result with rms = inf.
+  /// object_inner / hole_inner: the outlines' holes (W xy polygons), used in robust mode when
+  /// both are given.
   IcpResult Align(const std::vector<Eigen::Vector2d>& object_W,
-                  const std::vector<Eigen::Vector2d>& hole_W, IcpMode mode) const;
+                  const std::vector<Eigen::Vector2d>& hole_W, IcpMode mode,
+                  const std::vector<std::vector<Eigen::Vector2d>>& object_inner = {},
+                  const std::vector<std::vector<Eigen::Vector2d>>& hole_inner = {}) const;
 
  private:
   Params p_;
@@ -67,6 +75,11 @@ class Icp {
 /// A polygon grown outward by delta_m (round joins), traced on a raster of `cell_m`.
 std::vector<Eigen::Vector2d> GrowOutline(const std::vector<Eigen::Vector2d>& polygon,
                                          double delta_m, double cell_m = 0.0004);
+
+/// A polygon shrunk inward by delta_m (an erosion by the disc), traced on a raster of `cell_m`;
+/// empty when nothing is left.
+std::vector<Eigen::Vector2d> ShrinkOutline(const std::vector<Eigen::Vector2d>& polygon,
+                                           double delta_m, double cell_m = 0.0004);
 
 /// Points every `step` m along a closed polygon.
 std::vector<Eigen::Vector2d> ResampleClosed(const std::vector<Eigen::Vector2d>& polygon,

@@ -61,6 +61,16 @@ std::vector<Eigen::Vector2d> PlanarOutline(const Detection& d) {
   return out;
 }
 
+std::vector<std::vector<Eigen::Vector2d>> PlanarInner(const Detection& d) {
+  std::vector<std::vector<Eigen::Vector2d>> out;
+  for (const auto& loop : d.inner_W) {
+    std::vector<Eigen::Vector2d>& o = out.emplace_back();
+    o.reserve(loop.size());
+    for (const auto& p : loop) o.push_back(p.head<2>());
+  }
+  return out;
+}
+
 Pipeline::Pipeline(VisionParams p, std::shared_ptr<FrameDump> dump)
     : p_(std::move(p)), dump_(std::move(dump)) {}
 
@@ -184,7 +194,8 @@ Axis Pipeline::PrincipalAxis(const Detection& d) const {
 
 IcpResult Pipeline::HoleRotation(const Detection& object, const Detection& hole, IcpMode mode,
                                  DebugSink* debug) const {
-  IcpResult r = Icp(p_.icp).Align(PlanarOutline(object), PlanarOutline(hole), mode);
+  IcpResult r = Icp(p_.icp).Align(PlanarOutline(object), PlanarOutline(hole), mode,
+                                  PlanarInner(object), PlanarInner(hole));
   DrawHoleRotation(object, hole, r, debug);
   return r;
 }
@@ -196,7 +207,8 @@ std::vector<IcpResult> Pipeline::HoleRotations(
   const Icp icp(p_.icp);
   cv::parallel_for_(cv::Range(0, static_cast<int>(pairs.size())), [&](const cv::Range& range) {
     for (int i = range.start; i < range.end; ++i) {
-      out[i] = icp.Align(PlanarOutline(*pairs[i].first), PlanarOutline(*pairs[i].second), mode);
+      const Detection &o = *pairs[i].first, &h = *pairs[i].second;
+      out[i] = icp.Align(PlanarOutline(o), PlanarOutline(h), mode, PlanarInner(o), PlanarInner(h));
     }
   });
   for (size_t i = 0; i < pairs.size(); ++i)

@@ -97,7 +97,8 @@ class Pipeline {
   /// Principal axis of a detection's outline in the table plane.
   Axis PrincipalAxis(const Detection& d) const;
 
-  /// Rotation of `hole` relative to `object` (about W z) by ICP on their outlines.
+  /// Rotation of `hole` relative to `object` (about W z) by ICP on their outlines (robust mode:
+  /// with their holes where both have some, Icp::Align).
   IcpResult HoleRotation(const Detection& object, const Detection& hole, IcpMode mode,
                          DebugSink* debug = nullptr) const;
   /// HoleRotation of every (object, hole) pair, the pairs spread over OpenCV's threads (ICP
@@ -122,5 +123,7 @@ class Pipeline {
 
 /// W xy of an outline.
 std::vector<Eigen::Vector2d> PlanarOutline(const Detection& d);
+/// W xy of an outline's holes (Detection::inner_W).
+std::vector<std::vector<Eigen::Vector2d>> PlanarInner(const Detection& d);
 
 }  // namespace kittwin::vision
