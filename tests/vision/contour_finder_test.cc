@@ -1,5 +1,6 @@
 // Contour finder: a raised block is a refined "objects" candidate, a pocket in a plate a refined
-// "holes" candidate, each with the height step measured; the wrong kind is not refined.
+// "holes" candidate, each with the height step measured; the wrong kind is not refined; a
+// through-hole and a pocket's pin are kept as inner outlines.
 #include "vision/contour_finder.h"
 
 #include <gtest/gtest.h>
@@ -76,6 +77,48 @@ TEST(ContourFinderTest, PocketIsAHole) {
     EXPECT_NEAR(e.h_out, 0.03, 0.001);
   }
   EXPECT_EQ(refined, 1);
+}
+
+// A part with a through-hole and a pocket with a pin standing in it: the refined outline keeps
+// the hole as an inner outline (the table seen through the part, the pin's top in the pocket).
+TEST(ContourFinderTest, HolesOfTheRefinedOutlineAreKept) {
+  const testing::Ring hole{{0.0, -0.009}, {0.018, -0.009}, {0.018, 0.009}, {0.0, 0.009}};
+  const testing::Ring block{{-0.03, -0.02}, {0.03, -0.02}, {0.03, 0.02}, {-0.03, 0.02}};
+  const double px = 0.77 / 583.0;  // metres per pixel at the part's top (fx ~ 583 px)
+  {
+    auto s = Table();
+    s.prisms.push_back({block, {hole}, 0.0, 0.03});
+    const Pose X = LookDown(0, 0, 0.8);
+    const auto p = Prepare(s, X);
+    const auto c = ContourFinder().Find(p.ed.kept, p.ed.depth_filled, p.rf.keep, p.f.frame.K, X,
+                                        ViewKind::kObjects);
+    int refined = 0;
+    for (const auto& e : c) {
+      if (!e.refined) continue;
+      ++refined;
+      ASSERT_EQ(e.inner.size(), 1u);
+      EXPECT_NEAR(cv::contourArea(e.inner[0]) * px * px, 0.018 * 0.018, 0.00008);
+    }
+    EXPECT_EQ(refined, 1);
+  }
+  {
+    auto s = Table();
+    s.prisms.push_back({{{-0.1, -0.08}, {0.1, -0.08}, {0.1, 0.08}, {-0.1, 0.08}}, {block}, 0.0, 0.03});
+    s.prisms.push_back({block, {}, 0.0, 0.012});
+    s.prisms.push_back({hole, {}, 0.0, 0.03});  // the pin, full height
+    const Pose X = LookDown(0, 0, 0.8);
+    const auto p = Prepare(s, X);
+    const auto c = ContourFinder().Find(p.ed.kept, p.ed.depth_filled, p.rf.keep, p.f.frame.K, X,
+                                        ViewKind::kHoles);
+    int refined = 0;
+    for (const auto& e : c) {
+      if (!e.refined) continue;
+      ++refined;
+      ASSERT_EQ(e.inner.size(), 1u);
+      EXPECT_NEAR(cv::contourArea(e.inner[0]) * px * px, 0.018 * 0.018, 0.00008);
+    }
+    EXPECT_EQ(refined, 1);
+  }
 }
 
 // Something nearer than the near cut (the arm) over half of a block: the region's outer band

@@ -279,6 +279,43 @@ TEST(PipelineTest, CloseTopViewCentroidAxisAndRotation) {
               worst_c * 1000, worst_hole_c * 1000, worst_axis * 180 / M_PI, worst_icp * 180 / M_PI);
 }
 
+// A hexagon with an off-centre square through-hole and its pocket with the pin, in close views
+// with noise: the outer outline fits at six turns; the detections' inner outlines (the table
+// through the hole, the pin) make robust ICP find the one turn the pin lets in.
+TEST(PipelineTest, HoledHexagonTurnsToItsPin) {
+  testing::Ring hex;
+  for (int k = 0; k < 6; ++k) hex.emplace_back(0.035 * std::cos(k * M_PI / 3), 0.035 * std::sin(k * M_PI / 3));
+  const testing::Ring hole{{0, -0.009}, {0.018, -0.009}, {0.018, 0.009}, {0, 0.009}};
+  const Pipeline pipe;
+  Rng rng(7);
+  NoiseOptions noise;
+  noise.enabled = true;
+  for (double deg : {67.0, 131.0, -100.0, 183.0}) {
+    const double a = deg * M_PI / 180, yaw = 0.3;
+    testing::Scene s;
+    s.prisms.push_back({{{-0.8, -0.6}, {0.8, -0.6}, {0.8, 0.6}, {-0.8, 0.6}}, {}, -0.05, 0.0});
+    s.prisms.push_back({testing::Transform(hex, 0.1, -0.2, yaw),
+                        {testing::Transform(hole, 0.1, -0.2, yaw)}, 0.0, 0.03});
+    const testing::Ring pocket = testing::Transform(testing::Offset(hex, 0.00225), 0.3, 0.2, yaw + a);
+    s.prisms.push_back({testing::Transform({{-0.1, -0.1}, {0.1, -0.1}, {0.1, 0.1}, {-0.1, 0.1}},
+                                           0.3, 0.2, 0.0),
+                        {pocket}, 0.0, 0.03});
+    s.prisms.push_back({pocket, {}, 0.0, 0.0135});
+    s.prisms.push_back(
+        {testing::Transform(testing::Offset(hole, -0.00225), 0.3, 0.2, yaw + a), {}, 0.0, 0.03});
+    const Pose X_p = LookDown(0.1, -0.2, 0.66), X_h = LookDown(0.3, 0.2, 0.66);
+    const auto od = pipe.Detect(Render(s, X_p, noise, rng), ViewKind::kObjects).detections;
+    const auto hd = pipe.Detect(Render(s, X_h, noise, rng), ViewKind::kHoles).detections;
+    ASSERT_EQ(od.size(), 1u) << deg;
+    ASSERT_EQ(hd.size(), 1u) << deg;
+    EXPECT_EQ(od[0].inner_W.size(), 1u) << deg;
+    EXPECT_EQ(hd[0].inner_W.size(), 1u) << deg;
+    const IcpResult r = pipe.HoleRotation(od[0], hd[0], IcpMode::kRobust);
+    EXPECT_GT(r.inner_points, 0) << deg;
+    EXPECT_NEAR(WrapPi(r.angle_rad - a), 0, 1.5 * M_PI / 180) << deg;
+  }
+}
+
 TEST(PipelineTest, RejectsAFrameOfTheWrongSize) {
   PosedFrame f;
   f.frame.K.width = 640;
