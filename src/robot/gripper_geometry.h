@@ -5,6 +5,7 @@
 // table; it is the robot's own geometry, not anything measured in a world.
 #pragma once
 
+#include <Eigen/Core>
 #include <string>
 
 #include "robot/gripper_kinematics.h"
@@ -32,5 +33,21 @@ FingerEnvelope FingerEnvelopeOf(const RobotModel& gripper, double p_from, double
 /// InputError when the model has no link `tool_link` or no finger reaches into the slab.
 double FingerOpeningOf(const RobotModel& gripper, double p, GripperMode mode, double z_from,
                        double z_to, const std::string& tool_link = "tool_point");
+
+/// An axis-aligned box in the tool point's frame T (x: finger A's side, the closing axis; y:
+/// fingers B and C apart; z: the tool axis, out of the palm), metres.
+struct BoxT {
+  Eigen::Vector3d lo = Eigen::Vector3d::Zero(), hi = Eigen::Vector3d::Zero();
+  Eigen::Vector3d centre() const { return 0.5 * (lo + hi); }
+};
+
+/// The pads: the collision shapes of each finger's distal link ("finger_<f>_link_3", f = a, b,
+/// c) at position p (counts, no contact) in `mode`, as boxes in T. InputError when the model has
+/// no link `tool_link` or a finger has no distal link with a box, cylinder or sphere.
+struct FingerPads {
+  BoxT a, b, c;
+};
+FingerPads FingerPadsOf(const RobotModel& gripper, double p, GripperMode mode = GripperMode::kBasic,
+                        const std::string& tool_link = "tool_point");
 
 }  // namespace kittwin::robot

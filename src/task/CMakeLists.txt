@@ -2,7 +2,8 @@
 # It must NEVER link physics, render, scene (truth) or a hw backend: checked below at configure
 # time and by tests/task/task_layering_test (sources) so that no success rate is ever a lie.
 set(KITTWIN_TASK_SOURCES strategy_params.cc task_report.cc order.cc moves.cc obstacles.cc hand.cc
-    look.cc grasp.cc place.cc task_geometry.cc kitting_task.cc)
+    look.cc grasp.cc place.cc task_geometry.cc hand_fit.cc measured_limits.cc
+    kitting_task.cc)
 set(KITTWIN_TASK_DEPS kittwin_hw kittwin_robot kittwin_geometry kittwin_common Eigen3::Eigen)
 if(TARGET kittwin_vision)
   list(APPEND KITTWIN_TASK_SOURCES vision_perception.cc)

@@ -5,6 +5,7 @@
 
 #include "common/error.h"
 #include "common/log.h"
+#include "task/measured_limits.h"
 #include "task/task_geometry.h"
 
 namespace kittwin::task {
@@ -14,15 +15,17 @@ GraspParams GraspParams::Read(const ParamSet& p, bool improved) {
   if (improved) {
     s.regrasp_until_settled = true;
     s.max_grasps = 4;
-    s.grasp_drift_fraction = 0.5;
-    s.max_grasp_raise_m = 0.012;
+    s.regrasp_threshold_m = -1;   // what two close looks tell apart
+    s.grasp_drift_fraction = -1;  // the ratio of the last two moves
+    s.max_grasp_raise_m = -1;    // as high as the hold allows
+    s.raised_grasp_hold_m = -1;  // half of finger A's pad
   }
   s.regrasp_until_settled = p.Bool("regrasp_until_settled", s.regrasp_until_settled);
-  s.regrasp_threshold_m = p.Double("regrasp_threshold_m", s.regrasp_threshold_m, 0.0, 0.05);
+  s.regrasp_threshold_m = p.Double("regrasp_threshold_m", s.regrasp_threshold_m, -1.0, 0.05);
   s.max_grasps = p.Int("max_grasps", s.max_grasps, 1, 10);
-  s.grasp_drift_fraction = p.Double("grasp_drift_fraction", s.grasp_drift_fraction, 0.0, 1.0);
-  s.max_grasp_raise_m = p.Double("max_grasp_raise_m", s.max_grasp_raise_m, 0.0, 0.05);
-  s.raised_grasp_hold_m = p.Double("raised_grasp_hold_m", s.raised_grasp_hold_m, 0.0, 0.1);
+  s.grasp_drift_fraction = p.Double("grasp_drift_fraction", s.grasp_drift_fraction, -1.0, 1.0);
+  s.max_grasp_raise_m = p.Double("max_grasp_raise_m", s.max_grasp_raise_m, -1.0, 0.05);
+  s.raised_grasp_hold_m = p.Double("raised_grasp_hold_m", s.raised_grasp_hold_m, -1.0, 0.1);
   if (!s.regrasp_until_settled && p.Has("max_grasps") && s.max_grasps != 2) {
     // Without the improvement the paper's two grasps are the rule: max_grasps only bounds the loop.
     throw InputError(p.context() + ": key 'max_grasps' needs regrasp_until_settled: true");
@@ -39,6 +42,7 @@ struct Grasping::Looked {
   Eigen::Vector2d seen_xy;        // the centroid at the last look
   std::optional<Blob> prev_look;  // the last look after a grasp (the first look does not count)
   Eigen::Vector2d drift = Eigen::Vector2d::Zero();  // the final grasp's expected move
+  Eigen::Vector2d moved = Eigen::Vector2d::Zero();  // the last grasp's move (none: zero)
   bool settled = false;  // the last release moved it less than the threshold
 };
 
@@ -129,19 +133,26 @@ bool Grasping::Measure(Hold& h, const Pose& X_look, AttemptReport& a) {
 void Grasping::Update(Hold& h, const Blob& again, Looked& l, AttemptReport& a) {
   const Eigen::Vector2d moved = again.centroid_W - l.seen_xy;  // by this grasp and release
   a.slip_measured_W = moved;
-  l.settled = moved.norm() <= p_.regrasp_threshold_m;
+  const double threshold = p_.regrasp_threshold_m >= 0
+                               ? p_.regrasp_threshold_m
+                               : SettledShift(looks_.PixelFootprint(again.top_z_W));
+  l.settled = moved.norm() <= threshold;
   // grasp_drift_fraction: a part that each closing still moves (the loop ends unsettled) is
   // expected to move on by this fraction of the last grasp's move, and to turn by as much, in the
   // final closing. The first look is before any grasp and does not count.
   l.drift.setZero();
   h.drift_turn = 0.0;
-  if (p_.regrasp_until_settled && p_.grasp_drift_fraction > 0 && l.prev_look && !l.settled) {
-    l.drift = p_.grasp_drift_fraction * moved;
+  const double fraction = p_.grasp_drift_fraction >= 0 ? p_.grasp_drift_fraction
+                          : l.prev_look                 ? DriftFraction(moved, l.moved)
+                                                        : 0.0;
+  if (p_.regrasp_until_settled && fraction > 0 && l.prev_look && !l.settled) {
+    l.drift = fraction * moved;
     // Two views of the same part a few degrees apart: ICP from the identity (a larger answer
     // is a symmetry of its outline, not a turn).
     const double turned = ports_.perception.HoleRotation(*l.prev_look, again, false);
-    if (std::abs(turned) < kMaxDriftTurn) h.drift_turn = p_.grasp_drift_fraction * turned;
+    if (std::abs(turned) < kMaxDriftTurn) h.drift_turn = fraction * turned;
   }
+  l.moved = moved;
   l.prev_look = again;
   l.seen_xy = again.centroid_W;
   h.shift = again.centroid_W - h.xy;
@@ -160,7 +171,7 @@ void Grasping::RaiseForRelease(Hold& h, const Blob& hole, double release_gap_m,
   // from the tool point. Where the release over the pocket would have to be raised (its closed
   // fingers meet a placed part lower down; the part would then fall onto the rim), the part is
   // grasped that much higher instead, so that it is let go low.
-  if (!(p_.max_grasp_raise_m > 0 && obstacles_.placed_are_obstacles() &&
+  if (!(p_.max_grasp_raise_m != 0 && obstacles_.placed_are_obstacles() &&
         !obstacles_.placed().empty() && hand_.last_contact() >= 0)) {
     return;
   }
@@ -170,9 +181,10 @@ void Grasping::RaiseForRelease(Hold& h, const Blob& hole, double release_gap_m,
   const double z =
       hole.top_z_W + release_gap_m + hand_.GraspToolZ(h.support_z) - (h.top_z - h.height);
   const double need = hand_.PredictReleaseRaise(xy, yaw_p, z, max_release_raise_m);
-  const double room =
-      h.top_z - h.support_z - hand_.params().fingertip_clearance_m - p_.raised_grasp_hold_m;
-  const double raise = std::clamp(std::min(need, p_.max_grasp_raise_m), 0.0, std::max(0.0, room));
+  const double hold = p_.raised_grasp_hold_m >= 0 ? p_.raised_grasp_hold_m : hand_.RaisedGraspHold();
+  const double room = h.top_z - h.support_z - hand_.params().fingertip_clearance_m - hold;
+  const double cap = p_.max_grasp_raise_m > 0 ? p_.max_grasp_raise_m : need;
+  const double raise = std::clamp(std::min(need, cap), 0.0, std::max(0.0, room));
   if (need > 0) {
     KITTWIN_LOG(kDebug, "object " << h.object << ": its release would be raised " << need * 1000
                                   << " mm beside the placed parts; grasped " << raise * 1000

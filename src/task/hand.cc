@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "common/log.h"
+#include "task/hand_fit.h"
 #include "task/task_geometry.h"
 
 namespace kittwin::task {
@@ -16,7 +18,7 @@ HandParams HandParams::Read(const ParamSet& p, bool improved) {
     s.preshape_fingers = true;
     s.preshape_turn_step_rad = 15 * M_PI / 180;
     s.preshape_max_turn_rad = 30 * M_PI / 180;
-    s.pinch_below_width_m = 0.05;
+    s.pinch_below_width_m = -1;  // from the pads (hand_fit.h)
     s.check_hold = true;
   }
   s.preshape_fingers = p.Bool("preshape_fingers", s.preshape_fingers);
@@ -32,7 +34,7 @@ HandParams HandParams::Read(const ParamSet& p, bool improved) {
   s.approach_height_m = p.Double("approach_height_m", s.approach_height_m, 0.005, 0.5);
   s.fingertip_clearance_m = p.Double("fingertip_clearance_m", s.fingertip_clearance_m, 0.0, 0.1);
   s.gripper_mode = p.Choice("gripper_mode", s.gripper_mode, {"basic", "pinch", "wide"});
-  s.pinch_below_width_m = p.Double("pinch_below_width_m", s.pinch_below_width_m, 0.0, 0.5);
+  s.pinch_below_width_m = p.Double("pinch_below_width_m", s.pinch_below_width_m, -1.0, 0.5);
   s.mode_change_s = p.Double("mode_change_s", s.mode_change_s, 0.0, 10.0);
   s.grip_speed = p.Int("grip_speed", s.grip_speed, 0, 255);
   s.grip_force = p.Int("grip_force", s.grip_force, 0, 255);
@@ -203,12 +205,34 @@ void Hand::UseMode(hw::GripperMode mode) {
 }
 
 void Hand::UseModeFor(int obj, const Blob& b, std::optional<double> axis) {
-  if (p_.pinch_below_width_m <= 0) return;
+  if (p_.pinch_below_width_m == 0) return;
   const double width = WidthAcross(b.outline_W, axis.value_or(0.0));
-  const bool pinch = !b.outline_W.empty() && width < p_.pinch_below_width_m;
-  KITTWIN_LOG(kDebug, "object " << obj << " is " << width * 1e3 << " mm across its axis: "
+  const double length = WidthAcross(b.outline_W, axis.value_or(0.0) + M_PI / 2);
+  bool pinch = false;
+  if (b.outline_W.empty()) {
+    pinch = false;
+  } else if (p_.pinch_below_width_m > 0) {
+    pinch = width < p_.pinch_below_width_m;
+  } else if (const std::optional<PadLayout> pads = Pads()) {
+    pinch = PinchFor(*pads, width, length);
+  }
+  KITTWIN_LOG(kDebug, "object " << obj << " is " << width * 1e3 << " mm across its axis, "
+                                << length * 1e3 << " mm along it: "
                                 << (pinch ? "pinch" : p_.gripper_mode) << " mode");
   UseMode(pinch ? hw::GripperMode::kPinch : BaseMode());
+}
+
+std::optional<PadLayout> Hand::Pads() {
+  if (!pads_) {
+    const auto basic = ports_.motion.FingerPads(p_.open_position, hw::GripperMode::kBasic);
+    const auto pinch = ports_.motion.FingerPads(p_.open_position, hw::GripperMode::kPinch);
+    if (!basic || !pinch) return std::nullopt;
+    pads_ = PadLayoutOf(*basic, *pinch);
+    KITTWIN_LOG(kDebug, "pads: B and C " << pads_->bc_centre_span_m * 1e3
+                                         << " mm apart (basic), pinch opening "
+                                         << pads_->pinch_opening_m * 1e3 << " mm");
+  }
+  return pads_;
 }
 
 double Hand::PredictReleaseRaise(const Eigen::Vector2d& xy, double yaw, double z, double max) {
@@ -225,6 +249,11 @@ double Hand::PredictReleaseRaise(const Eigen::Vector2d& xy, double yaw, double z
   ports_.motion.SetFingerPosition(hand_position_);  // where the last Open() left the fingers
   obstacles_.Restore();
   return raise;
+}
+
+double Hand::RaisedGraspHold() {
+  const auto pads = ports_.motion.FingerPads(std::max(0, last_contact_), mode_.value_or(BaseMode()));
+  return pads ? task::RaisedGraspHold(*pads) : std::numeric_limits<double>::infinity();
 }
 
 bool Hand::StillHolding(AttemptReport& a, const std::string& stage) {

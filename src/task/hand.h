@@ -10,6 +10,7 @@
 
 #include "common/params.h"
 #include "hw/gripper.h"
+#include "task/hand_fit.h"
 #include "task/obstacles.h"
 #include "task/task_ports.h"
 
@@ -18,8 +19,9 @@ namespace kittwin::task {
 struct HandParams {
   std::string gripper_mode = "basic";  // basic | pinch | wide
   // A part seen narrower than this across its principal axis is grasped in pinch mode, the
-  // others in gripper_mode (0: always gripper_mode; improved: 50 mm). In basic mode a small part
-  // touches only the inner edges of fingers B and C and turns in the hand when the wrist turns.
+  // others in gripper_mode (0: always gripper_mode). In basic mode a small part touches only the
+  // inner edges of fingers B and C and turns in the hand when the wrist turns. < 0 (improved):
+  // from the pads and the part's extents as perceived (hand_fit.h PinchFor).
   double pinch_below_width_m = 0.0;
   double mode_change_s = 1.0;  // wait after a mode change (the scissor axis moves)
   int grip_speed = 128, grip_force = 60, open_position = 0, close_position = 255;
@@ -41,7 +43,7 @@ struct HandParams {
   double fingertip_clearance_m = 0.008;  // fingertips above the surface a part stands on when
                                          //   grasping (the fingers' lowest point over the closing)
   bool check_hold = false;  // after the lift and the hole's look: do the fingers still hold it?
-  /// Declared keys: the field names. `improved`: preshape with turns, pinch below 50 mm, the
+  /// Declared keys: the field names. `improved`: preshape with turns, pinch from the pads, the
   /// narrow box release (25 counts), check_hold.
   static HandParams Read(const ParamSet& p, bool improved);
 };
@@ -67,7 +69,8 @@ class Hand {
   /// scissor axis moves with the hand open, mode_change_s of waiting.
   void UseMode(hw::GripperMode mode);
   hw::GripperMode BaseMode() const;
-  /// pinch for a part seen narrower than pinch_below_width_m across its axis (when that is on).
+  /// pinch for a part seen narrower than pinch_below_width_m across its axis (when that is on),
+  /// or (< 0) where PinchFor says so for the pads of open_position (none known: gripper_mode).
   void UseModeFor(int obj, const Blob& b, std::optional<double> axis);
   /// After a narrow release in the box the nearly closed fingers hang in the wrist camera's
   /// view of a close look at a small part: open the hand again first (where that is free).
@@ -78,6 +81,9 @@ class Hand {
   /// fingers, at the last grasp's closing opened to the box release, to clear the placed parts:
   /// 0, 2 mm, ... up to `max` (more than `max` when none clears).
   double PredictReleaseRaise(const Eigen::Vector2d& xy, double yaw, double z, double max);
+  /// Half of finger A's pad along the tool axis at the last contact (hand_fit.h
+  /// RaisedGraspHold); infinite (no raised grasp) when the motion port has no gripper model.
+  double RaisedGraspHold();
   /// With check_hold: true if at least two fingers report contact (gDT 2); else the attempt is
   /// marked grasp lost at `stage` and false returned.
   bool StillHolding(AttemptReport& a, const std::string& stage);
@@ -94,6 +100,7 @@ class Hand {
 
  private:
   void Command(int position);  // moves the fingers there and waits for them to settle
+  std::optional<PadLayout> Pads();  // the pads' layout at open_position, once (none: no model)
 
   const TaskPorts& ports_;
   Obstacles& obstacles_;
@@ -105,6 +112,7 @@ class Hand {
   int last_contact_ = -1;                        //   the same, kept after the release
   bool narrow_release_ = false;                  // the hand was last opened only just free
   int hand_position_ = 0;                        // where Open() last put the fingers (counts)
+  std::optional<PadLayout> pads_;                // Pads(), once known
 };
 
 }  // namespace kittwin::task

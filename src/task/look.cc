@@ -60,6 +60,11 @@ Pose Looks::Above(const Eigen::Vector2d& xy, double yaw) const {
                          ports_.cell.X_FC);
 }
 
+double Looks::PixelFootprint(double z_W) const {
+  const double range = ports_.cell.table_top_z() + p_.close_look_height_m - z_W;
+  return ports_.cell.K.fx > 0 ? range / ports_.cell.K.fx : 0.0;
+}
+
 double Looks::Rotation(const Blob& object, const Blob& hole) const {
   return ports_.perception.HoleRotation(object, hole, p_.robust_icp);
 }

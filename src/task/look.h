@@ -46,6 +46,9 @@ class Looks {
             const Eigen::Vector2d& near, AttemptReport& a, std::optional<Blob>* seen);
   /// The flange pose of a close look: the camera close_look_height_m over the table above xy.
   Pose Above(const Eigen::Vector2d& xy, double yaw) const;
+  /// The width (m) one pixel of a close look covers at height z_W: the camera's range to it over
+  /// fx (the cell description's intrinsics).
+  double PixelFootprint(double z_W) const;
   /// Rotation about W z taking the object's outline onto the hole's (robust_icp as set).
   double Rotation(const Blob& object, const Blob& hole) const;
 

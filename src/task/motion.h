@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "common/pose.h"
+#include "robot/gripper_geometry.h"
 #include "robot/gripper_kinematics.h"
 #include "robot/joint_trajectory.h"
 
@@ -57,6 +58,11 @@ class Motion {
   /// between `from` and `to` (position counts, no contact): the task keeps the fingertips, not
   /// the tool point, clear of a part's top and of the surface it stands on.
   virtual double FingerReach(int from, int to) = 0;
+  /// The fingers' pads (robot::FingerPadsOf, frame T) at `position` (no contact) in `mode`, for
+  /// what the task derives from the hand's geometry; none when the port has no gripper model.
+  virtual std::optional<robot::FingerPads> FingerPads(int /*position*/, robot::GripperMode /*mode*/) {
+    return std::nullopt;
+  }
   /// True when some inverse kinematics solution of the flange pose X_WF is collision-free with
   /// the current obstacles, held part and finger position (a static check, nothing moves).
   virtual bool IsFree(const Pose& X_WF) = 0;

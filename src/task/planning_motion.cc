@@ -176,6 +176,11 @@ double PlanningMotion::FingerReach(int from, int to) {
   return reach_[key] = robot::FingerEnvelopeOf(gripper_, from, to, mode_).reach_m;
 }
 
+std::optional<robot::FingerPads> PlanningMotion::FingerPads(int position,
+                                                            robot::GripperMode mode) {
+  return robot::FingerPadsOf(gripper_, position, mode);
+}
+
 void PlanningMotion::SetHeld(const std::optional<PerceivedObstacle>& held, const Pose& X_WF) {
   if (!held || held->outline_W.size() < 3 || held->z_max_m <= held->z_min_m) {
     scene_->ClearHeldObject();

@@ -36,6 +36,7 @@ class PlanningMotion : public Motion {
   void SetFingerPosition(int position) override;
   void SetFingerMode(robot::GripperMode mode) override;
   double FingerReach(int from, int to) override;
+  std::optional<robot::FingerPads> FingerPads(int position, robot::GripperMode mode) override;
   bool IsFree(const Pose& X_WF) override;
 
   planning::CollisionScene& collision_scene() { return *scene_; }

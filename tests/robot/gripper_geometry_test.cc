@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
+
 #include "common/error.h"
 #include "robot/urdf_loader.h"
 
@@ -64,6 +67,39 @@ TEST(GripperGeometryTest, TheOpenHandsGapNarrowsAsTheFingersClose) {
     last = gap;
   }
   EXPECT_THROW(FingerOpeningOf(Gripper(), 0, GripperMode::kBasic, 1.0, 1.1), InputError);
+}
+
+TEST(GripperGeometryTest, PadsFaceEachOtherAcrossTheClosingAxis) {
+  // Finger A on +x, fingers B and C on -x, one each side of y = 0 (the palm's 36 mm offsets).
+  for (GripperMode mode : {GripperMode::kBasic, GripperMode::kPinch}) {
+    for (int p : {0, 60, 120}) {  // (closed further, with no part, the fingers cross the axis)
+      const FingerPads pads = FingerPadsOf(Gripper(), p, mode);
+      std::printf("mode %d p %3d: A x [%.4f %.4f] y [%.4f %.4f] z [%.4f %.4f]; B x [%.4f %.4f] y [%.4f %.4f]; C y [%.4f %.4f]\n",
+                  int(mode), p, pads.a.lo.x(), pads.a.hi.x(), pads.a.lo.y(), pads.a.hi.y(),
+                  pads.a.lo.z(), pads.a.hi.z(), pads.b.lo.x(), pads.b.hi.x(), pads.b.lo.y(),
+                  pads.b.hi.y(), pads.c.lo.y(), pads.c.hi.y());
+      EXPECT_GT(pads.a.centre().x(), 0.0);
+      EXPECT_LT(pads.b.centre().x(), 0.0);
+      EXPECT_LT(pads.c.centre().x(), 0.0);
+      EXPECT_LT(pads.b.centre().y() * pads.c.centre().y(), 0.0);
+      EXPECT_NEAR(pads.a.centre().y(), 0.0, 1e-9);
+    }
+  }
+}
+
+TEST(GripperGeometryTest, PinchModeMovesOnlyFingersBAndC) {
+  const FingerPads basic = FingerPadsOf(Gripper(), 0, GripperMode::kBasic);
+  const FingerPads pinch = FingerPadsOf(Gripper(), 0, GripperMode::kPinch);
+  const double basic_span = std::abs(basic.b.centre().y() - basic.c.centre().y());
+  const double pinch_span = std::abs(pinch.b.centre().y() - pinch.c.centre().y());
+  EXPECT_NEAR(basic_span, 0.072, 0.002);  // the palm's finger bases, 2 x 36 mm apart
+  EXPECT_GT(std::abs(pinch_span - basic_span), 0.005);  // the scissor axis turned them
+  EXPECT_TRUE(pinch.a.lo.isApprox(basic.a.lo) && pinch.a.hi.isApprox(basic.a.hi));
+  EXPECT_NEAR(basic.a.hi.z() - basic.a.lo.z(), 0.031, 0.002);  // the distal link's 31 mm box
+}
+
+TEST(GripperGeometryTest, PadsOfAModelWithoutTheToolLinkAreAnInputError) {
+  EXPECT_THROW(FingerPadsOf(Gripper(), 0, GripperMode::kBasic, "no_such_link"), InputError);
 }
 
 }  // namespace

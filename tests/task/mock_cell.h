@@ -423,6 +423,16 @@ class MockMotion : public Motion {
   void SetFingerPosition(int position) override { finger_positions.push_back(position); }
   void SetFingerMode(robot::GripperMode mode) override { finger_modes.push_back(mode); }
   double FingerReach(int, int) override { return 0.0; }  // the fake's fingers end at the tool point
+  // The fake's pads: 30 mm square, B and C 72 mm apart (pinch: 34 mm), 100 mm between the faces
+  // (so improved pinches a part shorter than 72 mm along its axis and holds a raised grasp 15 mm).
+  std::optional<robot::FingerPads> FingerPads(int, robot::GripperMode mode) override {
+    const double bc = mode == robot::GripperMode::kPinch ? 0.017 : 0.036;
+    robot::FingerPads p;
+    p.a = {{0.05, -0.015, 0.0}, {0.068, 0.015, 0.03}};
+    p.b = {{-0.068, bc - 0.015, 0.0}, {-0.05, bc + 0.015, 0.03}};
+    p.c = {{-0.068, -bc - 0.015, 0.0}, {-0.05, -bc + 0.015, 0.03}};
+    return p;
+  }
   // IsFree's answer (default: every pose is free); current_obstacles says what it is checked with.
   std::function<bool(const Pose&)> free_pose;
   bool IsFree(const Pose& X_WF) override { return !free_pose || free_pose(X_WF); }
