@@ -1,6 +1,7 @@
 kittwin_add_test(strategy_params_test SOURCES strategy_params_test.cc DEPS kittwin_task)
 kittwin_add_test(task_geometry_test SOURCES task_geometry_test.cc DEPS kittwin_task)
 kittwin_add_test(hand_fit_test SOURCES hand_fit_test.cc DEPS kittwin_task)
+kittwin_add_test(measured_limits_test SOURCES measured_limits_test.cc DEPS kittwin_task)
 kittwin_add_test(kitting_task_test SOURCES kitting_task_test.cc DEPS kittwin_task)
 kittwin_add_test(task_layering_test SOURCES task_layering_test.cc DEPS kittwin_common)
 kittwin_add_test(order_test SOURCES order_test.cc DEPS kittwin_task)

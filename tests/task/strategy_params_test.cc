@@ -81,6 +81,40 @@ TEST(StrategyParams, BadInputNamesTheKey) {
   EXPECT_DOUBLE_EQ(StrategyParams::FromParamSet("improved", deep).place.insert_depth_m, 0.007);
 }
 
+
+// improved derives these from the hand's pads and the looks (-1); paper keeps them fixed or off;
+// a set value overrides the derived one, and one below -1 is bad input naming its key.
+TEST(StrategyParams, ImprovedDerivesWhatThePartsSizedAndASetValueStillOverrides) {
+  const StrategyParams paper = StrategyParams::FromParamSet("paper", ParamSet("s"));
+  EXPECT_EQ(paper.hand.pinch_below_width_m, 0.0);
+  EXPECT_EQ(paper.grasp.grasp_drift_fraction, 0.0);
+  EXPECT_EQ(paper.grasp.max_grasp_raise_m, 0.0);
+  const StrategyParams improved = StrategyParams::FromParamSet("improved", ParamSet("s"));
+  EXPECT_LT(improved.hand.pinch_below_width_m, 0.0);
+  EXPECT_LT(improved.grasp.regrasp_threshold_m, 0.0);
+  EXPECT_LT(improved.grasp.grasp_drift_fraction, 0.0);
+  EXPECT_LT(improved.grasp.max_grasp_raise_m, 0.0);
+  EXPECT_LT(improved.grasp.raised_grasp_hold_m, 0.0);
+  ParamSet set("s");
+  set.Set("pinch_below_width_m", "0.05");
+  set.Set("regrasp_threshold_m", "0.0015");
+  set.Set("grasp_drift_fraction", "0.5");
+  set.Set("max_grasp_raise_m", "0.012");
+  set.Set("raised_grasp_hold_m", "0.015");
+  const StrategyParams fixed = StrategyParams::FromParamSet("improved", set);
+  EXPECT_DOUBLE_EQ(fixed.hand.pinch_below_width_m, 0.05);
+  EXPECT_DOUBLE_EQ(fixed.grasp.regrasp_threshold_m, 0.0015);
+  EXPECT_DOUBLE_EQ(fixed.grasp.grasp_drift_fraction, 0.5);
+  EXPECT_DOUBLE_EQ(fixed.grasp.max_grasp_raise_m, 0.012);
+  EXPECT_DOUBLE_EQ(fixed.grasp.raised_grasp_hold_m, 0.015);
+  for (const char* key : {"pinch_below_width_m", "regrasp_threshold_m", "grasp_drift_fraction",
+                          "max_grasp_raise_m", "raised_grasp_hold_m"}) {
+    ParamSet bad("scene.yaml: strategy");
+    bad.Set(key, "-2");
+    ExpectErrorNaming("improved", bad, key);
+  }
+}
+
 }  // namespace
 }  // namespace kittwin::task
 
