@@ -250,6 +250,24 @@ TEST(KittingTask, ThePartIsLoweredIntoItsPocketBeforeTheFingersOpen) {
     EXPECT_NEAR(blocked.world.box_release_bottoms[k], blocked.world.box_top_z + 0.003, 1e-9) << k;
 }
 
+// improved's own rule (no key set): pinch for a part shorter along its axis than the fake
+// hand's B and C pad centres are apart (72 mm), whatever its width: the 60 x 30 and 45 x 40 mm
+// parts are pinched, the 80 x 25 mm bar, the narrowest, spans both pads and is held in basic.
+TEST(KittingTask, PartsShorterThanTheSpanOfFingersBAndCArePinched) {
+  Fixture f;
+  const TaskReport r = f.Run("improved");
+  ASSERT_EQ(r.attempts.size(), 3u);
+  size_t k = 0;
+  for (const AttemptReport& a : r.attempts) {
+    ASSERT_EQ(a.status, AttemptStatus::kPlaced) << a.stage;
+    const hw::GripperMode want = a.object == 1 ? hw::GripperMode::kBasic : hw::GripperMode::kPinch;
+    for (int g = 0; g < a.grasps; ++g, ++k) {
+      ASSERT_LT(k, f.gripper.modes_at_closing.size());
+      EXPECT_EQ(f.gripper.modes_at_closing[k], want) << "object " << a.object << " grasp " << g;
+    }
+  }
+}
+
 // improved: where the release over a pocket would have to be raised (its closed fingers meet
 // a placed part lower down), the part is grasped that much higher instead (max_grasp_raise_m),
 // and goes as much deeper into its pocket before the fingers open; with the key off it is
