@@ -45,7 +45,7 @@ class TimedPerception : public task::Perception {
   double& t_;
 };
 
-/// The finger calls (position, mode, reach) are passed on untimed: they plan nothing.
+/// The finger calls (position, mode, reach, pads) are passed on untimed: they plan nothing.
 class TimedMotion : public task::Motion {
  public:
   TimedMotion(task::Motion& inner, double& seconds) : inner_(inner), t_(seconds) {}
@@ -57,6 +57,9 @@ class TimedMotion : public task::Motion {
   void SetFingerPosition(int position) override { inner_.SetFingerPosition(position); }
   void SetFingerMode(robot::GripperMode mode) override { inner_.SetFingerMode(mode); }
   double FingerReach(int from, int to) override { return inner_.FingerReach(from, to); }
+  std::optional<robot::FingerPads> FingerPads(int position, robot::GripperMode mode) override {
+    return inner_.FingerPads(position, mode);
+  }
   bool IsFree(const Pose& X_WF) override;
 
  private:

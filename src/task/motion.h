@@ -60,9 +60,7 @@ class Motion {
   virtual double FingerReach(int from, int to) = 0;
   /// The fingers' pads (robot::FingerPadsOf, frame T) at `position` (no contact) in `mode`, for
   /// what the task derives from the hand's geometry; none when the port has no gripper model.
-  virtual std::optional<robot::FingerPads> FingerPads(int /*position*/, robot::GripperMode /*mode*/) {
-    return std::nullopt;
-  }
+  virtual std::optional<robot::FingerPads> FingerPads(int position, robot::GripperMode mode) = 0;
   /// True when some inverse kinematics solution of the flange pose X_WF is collision-free with
   /// the current obstacles, held part and finger position (a static check, nothing moves).
   virtual bool IsFree(const Pose& X_WF) = 0;

@@ -67,6 +67,11 @@ class FakeMotion : public task::Motion {
   void SetFingerPosition(int position) override { finger = position; }
   void SetFingerMode(robot::GripperMode m) override { mode = m; }
   double FingerReach(int from, int to) override { return from + to; }
+  std::optional<robot::FingerPads> FingerPads(int position, robot::GripperMode) override {
+    robot::FingerPads p;
+    p.a.hi.x() = position;
+    return p;
+  }
   bool IsFree(const Pose& X_WF) override { return X_WF.translation().z() > 0; }
   int obstacles = -1, finger = -1;
   bool held = false;
@@ -116,6 +121,7 @@ TEST(TimedPortsTest, MotionPassesEveryCallAndResultThrough) {
   m.SetFingerMode(robot::GripperMode::kPinch);
   EXPECT_EQ(inner.mode, robot::GripperMode::kPinch);
   EXPECT_EQ(m.FingerReach(2, 5), 7.0);
+  EXPECT_EQ(m.FingerPads(9, robot::GripperMode::kPinch)->a.hi.x(), 9.0);  // passed on
   EXPECT_FALSE(m.IsFree(Pose::Identity()));
 }
 
