@@ -15,8 +15,9 @@ GraspParams GraspParams::Read(const ParamSet& p, bool improved) {
   if (improved) {
     s.regrasp_until_settled = true;
     s.max_grasps = 4;
-    s.regrasp_threshold_m = -1;   // what two close looks tell apart
-    s.grasp_drift_fraction = -1;  // the ratio of the last two moves
+    // The derived threshold and drift (-1) are opt-in: with both, 9 iterations of paper_cell
+    // placed 54/63 against 61/63 (docs/experiments.md, 2026-12-21).
+    s.grasp_drift_fraction = 0.5;
     s.max_grasp_raise_m = -1;    // as high as the hold allows
     s.raised_grasp_hold_m = -1;  // half of finger A's pad
   }

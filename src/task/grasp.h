@@ -20,11 +20,11 @@ struct GraspParams {
   bool regrasp_until_settled = false;  // grasp again until the measured shift < threshold
   double regrasp_threshold_m = 0.0015;
   int max_grasps = 2;  // grasps before the final one counts (paper: exactly 2)
-  // regrasp_threshold_m < 0 (improved): the smallest move two close looks tell apart
+  // regrasp_threshold_m < 0: the smallest move two close looks tell apart
   // (measured_limits.h SettledShift of the pixel's footprint at the part's top).
   // A part the last measuring grasp still moved (more than the threshold) is expected to move
-  // on by this fraction of that move, and turn by as much, in the final grasp (0: off; < 0,
-  // improved: the ratio of its last two moves, measured_limits.h DriftFraction).
+  // on by this fraction of that move, and turn by as much, in the final grasp (0: off; < 0:
+  // the ratio of its last two moves, measured_limits.h DriftFraction).
   double grasp_drift_fraction = 0.0;
   // Before the final grasp, the release over the pocket is predicted (the hole's overview, the
   // rotation and the last grasp's closing): where its closed fingers would meet a placed part,
@@ -35,8 +35,7 @@ struct GraspParams {
   double max_grasp_raise_m = 0.0;
   double raised_grasp_hold_m = 0.015;
   /// Declared keys: the field names; InputError for max_grasps other than 2 without
-  /// regrasp_until_settled. `improved`: up to 4 grasps, the threshold and the drift from the
-  /// looks, raised as the pads allow.
+  /// regrasp_until_settled. `improved`: up to 4 grasps, drift 0.5, raised as the pads allow.
   static GraspParams Read(const ParamSet& p, bool improved);
 };
 

@@ -91,20 +91,20 @@ TEST(StrategyParams, ImprovedDerivesWhatThePartsSizedAndASetValueStillOverrides)
   EXPECT_EQ(paper.grasp.max_grasp_raise_m, 0.0);
   const StrategyParams improved = StrategyParams::FromParamSet("improved", ParamSet("s"));
   EXPECT_LT(improved.hand.pinch_below_width_m, 0.0);
-  EXPECT_LT(improved.grasp.regrasp_threshold_m, 0.0);
-  EXPECT_LT(improved.grasp.grasp_drift_fraction, 0.0);
+  EXPECT_DOUBLE_EQ(improved.grasp.regrasp_threshold_m, 0.0015);  // derived (-1) only when set
+  EXPECT_DOUBLE_EQ(improved.grasp.grasp_drift_fraction, 0.5);
   EXPECT_LT(improved.grasp.max_grasp_raise_m, 0.0);
   EXPECT_LT(improved.grasp.raised_grasp_hold_m, 0.0);
   ParamSet set("s");
   set.Set("pinch_below_width_m", "0.05");
-  set.Set("regrasp_threshold_m", "0.0015");
-  set.Set("grasp_drift_fraction", "0.5");
+  set.Set("regrasp_threshold_m", "-1");
+  set.Set("grasp_drift_fraction", "-1");
   set.Set("max_grasp_raise_m", "0.012");
   set.Set("raised_grasp_hold_m", "0.015");
   const StrategyParams fixed = StrategyParams::FromParamSet("improved", set);
   EXPECT_DOUBLE_EQ(fixed.hand.pinch_below_width_m, 0.05);
-  EXPECT_DOUBLE_EQ(fixed.grasp.regrasp_threshold_m, 0.0015);
-  EXPECT_DOUBLE_EQ(fixed.grasp.grasp_drift_fraction, 0.5);
+  EXPECT_DOUBLE_EQ(fixed.grasp.regrasp_threshold_m, -1);
+  EXPECT_DOUBLE_EQ(fixed.grasp.grasp_drift_fraction, -1);
   EXPECT_DOUBLE_EQ(fixed.grasp.max_grasp_raise_m, 0.012);
   EXPECT_DOUBLE_EQ(fixed.grasp.raised_grasp_hold_m, 0.015);
   for (const char* key : {"pinch_below_width_m", "regrasp_threshold_m", "grasp_drift_fraction",
