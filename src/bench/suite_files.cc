@@ -56,7 +56,7 @@ bool SetFinished(const fs::path& dir, uint64_t seed) {
 std::vector<PartFeatures> PartSetFeatures(const fs::path& parts_file) {
   std::vector<PartShape> shapes;
   for (const scene::PartSpec& p : scene::LoadPartSet(parts_file)) {
-    shapes.push_back({p.name, std::string() /*TMP*/, p.footprint, p.height_m});
+    shapes.push_back({p.name, p.family, p.footprint, p.height_m});
   }
   return SetFeatures(shapes);
 }

@@ -45,7 +45,12 @@ TEST(CmdSuite, TwoSetsRunShardedMergedAndResumedToTheSameSuiteJson) {
   const std::string json = Read(dir / "one/suite.json");
   EXPECT_NE(json.find("\"attempts\": 4"), std::string::npos) << json;
   EXPECT_NE(Read(dir / "one/sets/set-40.yaml").find("family:"), std::string::npos);
-  EXPECT_NE(Read(dir / "one/suite.md").find("## Worst sets"), std::string::npos);
+  const std::string md = Read(dir / "one/suite.md");
+  EXPECT_NE(md.find("## Worst sets"), std::string::npos);
+  // Rates per family come from the parts files' family keys (mixed: convex, then gear).
+  EXPECT_NE(md.find("| convex | 2 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| gear | 2 |"), std::string::npos) << md;
+  EXPECT_EQ(md.find("(none)"), std::string::npos) << md;
   const CliResult again = RunKittwin(args + "--out " + (dir / "one").string());
   EXPECT_EQ(again.exit_code, 2);
   EXPECT_NE(again.output.find("holds a suite already"), std::string::npos) << again.output;
