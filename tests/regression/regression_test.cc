@@ -1,6 +1,7 @@
-// The CI regression gate: runs `kittwin bench` for each case of tests/regression/thresholds.yaml
-// (short, fixed seed, both strategies, a scene with other parts) and fails with the numbers when
-// a rate drops below its floor. The benchmark is the product's own command, run as a user would.
+// The CI regression gate: runs `kittwin bench` (or `kittwin suite` for a case of generated part
+// sets) for each case of tests/regression/thresholds.yaml (fixed seeds, both strategies, scenes
+// with other parts) and fails with the numbers when a rate drops below its floor. The benchmark
+// is the product's own command, run as a user would.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
@@ -22,6 +23,7 @@ struct Case {
   double min_matching = 0, min_overall = 0;
   double min_overall_at_end = 0;  // optional: the kit at the end (knocked-out parts not counted)
   int max_planner_failures = 0;
+  int suite_sets = 0;  // > 0: a suite of generated sets, seeds seed .. seed + suite_sets - 1
 };
 
 std::vector<Case> Cases() {
@@ -38,6 +40,7 @@ std::vector<Case> Cases() {
     c.min_overall = n["min_overall"].as<double>();
     c.max_planner_failures = n["max_planner_failures"].as<int>();
     if (n["min_overall_at_end"]) c.min_overall_at_end = n["min_overall_at_end"].as<double>();
+    if (n["suite_sets"]) c.suite_sets = n["suite_sets"].as<int>();
     out.push_back(c);
   }
   return out;
@@ -45,19 +48,53 @@ std::vector<Case> Cases() {
 
 class RegressionTest : public testing::TestWithParam<Case> {};
 
-TEST_P(RegressionTest, RatesStayAboveTheirFloors) {
-  const Case& c = GetParam();
-  const fs::path out = fs::path(KITTWIN_BINARY_DIR) / "regression" / c.name;
+// Runs `command` (the program and its arguments, --out added) into `out`; false with the log
+// named when it fails.
+testing::AssertionResult RunInto(const std::string& command, const fs::path& out) {
   fs::remove_all(out);
-  std::ostringstream cmd;
-  cmd << "'" << KITTWIN_BINARY_DIR << "/kittwin' bench --scene '" << c.scene << "' --strategy "
-      << c.strategy << " --iterations " << c.iterations << " --seed " << c.seed
-      << " --jobs 2 --out '" << out.string() << "' > '" << out.string() << ".log' 2>&1";
   fs::create_directories(out.parent_path());
-  ASSERT_EQ(std::system(cmd.str().c_str()), 0) << cmd.str() << " (see " << out << ".log)";
-  std::ifstream in(out / "summary.json");
-  ASSERT_TRUE(in) << "no summary.json in " << out;
-  const nlohmann::json s = nlohmann::json::parse(in);
+  const std::string cmd = "'" + std::string(KITTWIN_BINARY_DIR) + "/kittwin' " + command +
+                          " --out '" + out.string() + "' > '" + out.string() + ".log' 2>&1";
+  if (std::system(cmd.c_str()) == 0) return testing::AssertionSuccess();
+  return testing::AssertionFailure() << cmd << " (see " << out << ".log)";
+}
+
+nlohmann::json ReadJson(const fs::path& path) {
+  std::ifstream in(path);
+  if (!in) return nullptr;
+  return nlohmann::json::parse(in);
+}
+
+// A suite case: placed of all attempts (planner failures count as failures) and matching.
+void CheckSuite(const Case& c, const fs::path& out) {
+  std::ostringstream cmd;
+  cmd << "suite --scene '" << c.scene << "' --strategy " << c.strategy << " --sets "
+      << c.suite_sets << " --set-seed " << c.seed << " --iterations " << c.iterations
+      << " --jobs 2 --progress quiet";
+  ASSERT_TRUE(RunInto(cmd.str(), out));
+  const nlohmann::json s = ReadJson(out / "suite.json");
+  ASSERT_FALSE(s.is_null()) << "no suite.json in " << out;
+  const nlohmann::json& o = s["overall"];
+  const double matching = o["matching"]["rate"].get<double>();
+  const double overall = o["rate"].get<double>();
+  const int planner = o["planner_failures"].get<int>();
+  std::printf("%s: %d sets, matching %d/%d, placed %d/%d (%.3f), planner failures %d\n",
+              c.name.c_str(), s["sets_present"].get<int>(), o["matching"]["correct"].get<int>(),
+              o["matching"]["total"].get<int>(), o["placed"].get<int>(), o["attempts"].get<int>(),
+              overall, planner);
+  EXPECT_EQ(s["sets_present"].get<int>(), c.suite_sets);
+  EXPECT_GE(matching, c.min_matching) << c.name << ": matching rate dropped below its floor";
+  EXPECT_GE(overall, c.min_overall) << c.name << ": placed rate dropped below its floor";
+  EXPECT_LE(planner, c.max_planner_failures) << c.name << ": more planner failures than allowed";
+}
+
+void CheckBench(const Case& c, const fs::path& out) {
+  std::ostringstream cmd;
+  cmd << "bench --scene '" << c.scene << "' --strategy " << c.strategy << " --iterations "
+      << c.iterations << " --seed " << c.seed << " --jobs 2";
+  ASSERT_TRUE(RunInto(cmd.str(), out));
+  const nlohmann::json s = ReadJson(out / "summary.json");
+  ASSERT_FALSE(s.is_null()) << "no summary.json in " << out;
   const double matching = s["matching"]["rate"].get<double>();
   const double overall = s["overall"]["rate"].get<double>();
   const int planner = s["planner_failures"].get<int>();
@@ -79,6 +116,13 @@ TEST_P(RegressionTest, RatesStayAboveTheirFloors) {
       << c.name
       << ": the kit at the end (placed parts still in their pockets) dropped below its floor";
   EXPECT_LE(planner, c.max_planner_failures) << c.name << ": more planner failures than allowed";
+}
+
+TEST_P(RegressionTest, RatesStayAboveTheirFloors) {
+  const Case& c = GetParam();
+  const fs::path out = fs::path(KITTWIN_BINARY_DIR) / "regression" / c.name;
+  if (c.suite_sets > 0) CheckSuite(c, out);
+  else CheckBench(c, out);
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, RegressionTest, testing::ValuesIn(Cases()),

@@ -5,7 +5,9 @@
 # Wilson 95 % interval (the ceiling at the upper end), which is what the case's noise allows: a
 # change that moves a rate past it is a change of behaviour, not chance. Each comment: the value
 # measured and where. min_overall_at_end (optional): the floor of overall_at_end, the parts still
-# in their pockets at the end of each iteration. docs/benchmark.md "## The regression gate" says
+# in their pockets at the end of each iteration. suite_sets (optional): the case is a `kittwin
+# suite` of that many generated sets from set seed `seed` (the rate: placed of all attempts,
+# planner failures counted as failures). docs/benchmark.md "## The regression gate" says
 # how to update them; docs/experiments.md has the earlier measurements.
 cases:
   - name: paper_cell_paper
@@ -22,16 +24,25 @@ cases:
     strategy: improved
     iterations: 50              # the benchmark's protocol, 350 attempts
     seed: 2016
-    min_matching: 0.97          # measured 348/350 = 0.994 (0.979-0.998) at 649d5a9
-    min_overall: 0.92           # measured 333/350 = 0.951 (0.924-0.970) at 649d5a9
-    min_overall_at_end: 0.90    # measured 327/350 = 0.934 (0.903-0.956) at 649d5a9
-    max_planner_failures: 3     # measured 0 of 350 at 649d5a9
+    min_matching: 0.97          # measured 348/350 = 0.994 (0.979-0.998) at 653abab (and 649d5a9)
+    min_overall: 0.92           # measured 333/350 = 0.951 (0.924-0.969) at 653abab (and 649d5a9)
+    min_overall_at_end: 0.90    # measured 326/350 = 0.931 (0.900-0.953) at 653abab
+    max_planner_failures: 3     # measured 0 of 350 at 653abab
   - name: other_parts_improved  # not the paper's parts: the system is object agnostic
     scene: tests/scenes/other_parts.yaml
     strategy: improved
     iterations: 4               # 2 were too few to tell changes apart (6f48de2, docs/experiments.md)
     seed: 11                    # the scene's own seed
     min_matching: 0.90          # measured 20/20 = 1.00 at 649d5a9
-    min_overall: 0.65           # measured 18/20 = 0.90 (0.70-0.97) at 649d5a9 (12 iterations: 49/59 = 0.83)
+    min_overall: 0.76           # measured 19/20 = 0.95 (0.76-0.99) at 653abab (20 iterations: 96/100; 649d5a9: 18/20)
     min_overall_at_end: 0.60    # measured 17/20 = 0.85 at 649d5a9 (12 iterations: 47/59 = 0.80)
-    max_planner_failures: 2     # measured 0 of 20 at 649d5a9
+    max_planner_failures: 2     # measured 0 of 20 at 653abab
+  - name: generated_sets_improved  # parts nobody tuned on: the first two sets of the evaluation split
+    scene: scenes/paper_cell.yaml
+    strategy: improved
+    suite_sets: 2               # set seeds 9000 and 9001, 7 mixed parts each (docs/benchmark.md)
+    seed: 9000
+    iterations: 2               # 28 attempts; the same as the first 2 iterations of the headline suite
+    min_matching: 0.82          # measured 27/28 = 0.964 (0.823-0.994) at 653abab
+    min_overall: 0.68           # measured 24/28 = 0.857 (0.685-0.943) at 653abab (planner failures count)
+    max_planner_failures: 4     # measured 1 of 28 (0.006-0.177) at 653abab
