@@ -33,9 +33,9 @@ cases:
     strategy: improved
     iterations: 4               # 2 were too few to tell changes apart (6f48de2, docs/experiments.md)
     seed: 11                    # the scene's own seed
-    min_matching: 0.90          # measured 20/20 = 1.00 at 649d5a9
+    min_matching: 0.90          # measured 20/20 = 1.00 at 653abab
     min_overall: 0.76           # measured 19/20 = 0.95 (0.76-0.99) at 653abab (20 iterations: 96/100; 649d5a9: 18/20)
-    min_overall_at_end: 0.60    # measured 17/20 = 0.85 at 649d5a9 (12 iterations: 47/59 = 0.80)
+    min_overall_at_end: 0.76    # measured 19/20 = 0.95 (0.76-0.99) at 653abab (20 iterations: 95/100)
     max_planner_failures: 2     # measured 0 of 20 at 653abab
   - name: generated_sets_improved  # parts nobody tuned on: the first two sets of the evaluation split
     scene: scenes/paper_cell.yaml
