@@ -48,6 +48,33 @@ target_include_directories(kittwin_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIR})
 target_link_libraries(kittwin_ompl INTERFACE ${OMPL_LIBRARY} Boost::serialization Boost::filesystem
                       Boost::system Eigen3::Eigen)
 
+# Precompiled headers: most of a translation unit's compile time is parsing the standard library,
+# Eigen and OpenCV's core (grasp.cc: 150k of its 172k preprocessed lines), so they are parsed once
+# into kittwin_pch and every target reuses it (docs/performance.md "Building"). Off for a compiler
+# or a tool that cannot read GCC's .gch.
+option(KITTWIN_PCH "Precompile the standard library's, Eigen's and OpenCV core's headers" ON)
+set(KITTWIN_PCH_HEADERS <algorithm> <array> <atomic> <chrono> <cmath> <cstdint> <cstdio> <cstdlib>
+    <cstring> <filesystem> <fstream> <functional> <iostream> <limits> <map> <memory> <mutex>
+    <optional> <set> <sstream> <string> <string_view> <thread> <unordered_map> <utility> <vector>
+    <Eigen/Core> <Eigen/Geometry> <opencv2/core.hpp>)
+if(KITTWIN_PCH)
+  add_compile_options(-Winvalid-pch)
+  file(WRITE ${CMAKE_BINARY_DIR}/kittwin_pch.cc "")
+  add_library(kittwin_pch OBJECT ${CMAKE_BINARY_DIR}/kittwin_pch.cc)
+  target_link_libraries(kittwin_pch PRIVATE Eigen3::Eigen opencv_core)
+  target_precompile_headers(kittwin_pch PRIVATE ${KITTWIN_PCH_HEADERS})
+endif()
+# kittwin_use_pch(TARGET [FROM PCH_TARGET]): TARGET's sources start from the precompiled headers.
+function(kittwin_use_pch target)
+  cmake_parse_arguments(ARG "" "FROM" "" ${ARGN})
+  if(NOT ARG_FROM)
+    set(ARG_FROM kittwin_pch)
+  endif()
+  if(KITTWIN_PCH)
+    target_precompile_headers(${target} REUSE_FROM ${ARG_FROM})
+  endif()
+endfunction()
+
 # kittwin_add_library(NAME SOURCES ... DEPS ... [PRIVATE_DEPS ...]): one library per src/ folder.
 # DEPS are part of the library's interface (its headers include them); PRIVATE_DEPS are used by its
 # sources only, so their include paths do not reach the library's users.
@@ -56,6 +83,7 @@ function(kittwin_add_library name)
   add_library(${name} STATIC ${ARG_SOURCES})
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(${name} PUBLIC ${ARG_DEPS})
+  kittwin_use_pch(${name})
   if(ARG_PRIVATE_DEPS)
     target_link_libraries(${name} PRIVATE ${ARG_PRIVATE_DEPS})
   endif()
@@ -83,6 +111,16 @@ add_subdirectory(src/app)
 if(KITTWIN_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
+  if(KITTWIN_PCH)
+    # The tests' own: the same headers and GoogleTest's.
+    file(WRITE ${CMAKE_BINARY_DIR}/kittwin_test_pch.cc "")
+    add_library(kittwin_test_pch OBJECT ${CMAKE_BINARY_DIR}/kittwin_test_pch.cc)
+    target_link_libraries(kittwin_test_pch PRIVATE Eigen3::Eigen opencv_core GTest::gtest)
+    target_precompile_headers(kittwin_test_pch PRIVATE ${KITTWIN_PCH_HEADERS} <gtest/gtest.h>)
+    # Tests are compiled with these definitions; the precompiled header must see the same.
+    target_compile_definitions(kittwin_test_pch PRIVATE KITTWIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                         KITTWIN_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  endif()
   # kittwin_add_test(NAME SOURCES ... DEPS ... LABELS ...): one GoogleTest program per source file.
   # Tests run with the project root as working directory, so paths like scenes/x.yaml work.
   function(kittwin_add_test name)
@@ -92,6 +130,7 @@ if(KITTWIN_BUILD_TESTS)
     target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main GTest::gmock)
     target_compile_definitions(${name} PRIVATE KITTWIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                KITTWIN_BINARY_DIR="${CMAKE_BINARY_DIR}")
+    kittwin_use_pch(${name} FROM kittwin_test_pch)
     add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     if(NOT ARG_LABELS)
       set(ARG_LABELS unit)

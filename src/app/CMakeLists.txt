@@ -1,6 +1,7 @@
 # The kittwin program: main.cc plus one cmd_<name>.cc per subcommand (self-registering).
 file(GLOB KITTWIN_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cc)
 add_executable(kittwin main.cc ${KITTWIN_COMMAND_SOURCES})
+kittwin_use_pch(kittwin)
 target_include_directories(kittwin PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(kittwin PRIVATE kittwin_common CLI11::CLI11)
 # Every library that exists is linked; the app is the one place that sees them all.

@@ -1,6 +1,7 @@
 # TEST ONLY: a stand-in kittwin with synthetic iterations, so that the worker, shard, resume and
 # GNU parallel paths of the benchmark machinery can be tested in seconds.
 add_executable(bench_fake_kittwin fake_kittwin.cc)
+kittwin_use_pch(bench_fake_kittwin)
 set_target_properties(bench_fake_kittwin PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 target_link_libraries(bench_fake_kittwin PRIVATE kittwin_bench)
 
