@@ -53,6 +53,9 @@ target_link_libraries(kittwin_ompl INTERFACE ${OMPL_LIBRARY} Boost::serializatio
 # into kittwin_pch and every target reuses it (docs/performance.md "Building"). Off for a compiler
 # or a tool that cannot read GCC's .gch.
 option(KITTWIN_PCH "Precompile the standard library's, Eigen's and OpenCV core's headers" ON)
+# Unity builds: a library's sources compiled a few to a unit, so that the templates they share
+# are instantiated once (a clean build's time; an edit then recompiles its whole unit).
+option(KITTWIN_UNITY "Compile each library's and the program's sources a few to a unit" ON)
 set(KITTWIN_PCH_HEADERS <algorithm> <array> <atomic> <chrono> <cmath> <cstdint> <cstdio> <cstdlib>
     <cstring> <filesystem> <fstream> <functional> <iostream> <limits> <map> <memory> <mutex>
     <optional> <set> <sstream> <string> <string_view> <thread> <unordered_map> <utility> <vector>
@@ -84,6 +87,9 @@ function(kittwin_add_library name)
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(${name} PUBLIC ${ARG_DEPS})
   kittwin_use_pch(${name})
+  if(KITTWIN_UNITY)
+    set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
+  endif()
   if(ARG_PRIVATE_DEPS)
     target_link_libraries(${name} PRIVATE ${ARG_PRIVATE_DEPS})
   endif()

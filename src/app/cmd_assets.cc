@@ -64,7 +64,7 @@ std::string BoxSvg(const scene::BoxSpec& box, const std::vector<scene::PartSpec>
   return s.str();
 }
 
-RunFn Setup(CLI::App& app) {
+RunFn SetupAssets(CLI::App& app) {
   struct Options {
     std::vector<std::string> parts;
     std::string out;
@@ -144,6 +144,6 @@ RunFn Setup(CLI::App& app) {
 }  // namespace
 
 KITTWIN_COMMAND(assets, "assets", "Write part meshes and the kitting box generated for a part set",
-                Setup);
+                SetupAssets);
 
 }  // namespace kittwin::app

@@ -231,7 +231,7 @@ int Check(const HwArgs& args) {
   return failures == 0 ? 0 : 1;
 }
 
-RunFn Setup(CLI::App& app) {
+RunFn SetupHw(CLI::App& app) {
   auto args = std::make_shared<HwArgs>();
   app.require_subcommand(1);
   CLI::App* check = app.add_subcommand("check", "Connect to the real cell and print its state");
@@ -281,6 +281,6 @@ RunFn Setup(CLI::App& app) {
 }  // namespace
 
 KITTWIN_COMMAND(hw, "hw", "Real cell hardware: check, bring-up moves, gripper, camera capture",
-                Setup);
+                SetupHw);
 
 }  // namespace kittwin::app

@@ -67,7 +67,7 @@ int Check(const PartsArgs& a) {
   return refused.empty() ? 0 : 2;
 }
 
-RunFn Setup(CLI::App& app) {
+RunFn SetupParts(CLI::App& app) {
   auto a = std::make_shared<PartsArgs>();
   app.require_subcommand(1);
   CLI::App* gen = app.add_subcommand("generate", "Write a generated part set (YAML)");
@@ -88,6 +88,6 @@ RunFn Setup(CLI::App& app) {
 
 }  // namespace
 
-KITTWIN_COMMAND(parts, "parts", "Generate part sets of a family, or check a part set", Setup);
+KITTWIN_COMMAND(parts, "parts", "Generate part sets of a family, or check a part set", SetupParts);
 
 }  // namespace kittwin::app

@@ -130,7 +130,7 @@ int Run(const RenderArgs& a) {
   return 0;
 }
 
-RunFn Setup(CLI::App& app) {
+RunFn SetupRender(CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
   app.add_option("--scene", args->scene, "Scene file (YAML)")->required();
   app.add_option("--parts", args->parts, "Part-set file to run the cell with instead of the scene's (the box is made for it)");
@@ -151,6 +151,6 @@ RunFn Setup(CLI::App& app) {
 
 KITTWIN_COMMAND(render, "render",
                 "Render the synthetic Carmine's depth and colour of a scene layout to frame files",
-                Setup);
+                SetupRender);
 
 }  // namespace kittwin::app

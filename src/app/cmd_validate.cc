@@ -31,7 +31,7 @@ void PrintParams(const char* name, const ParamSet& p) {
   std::printf("\n");
 }
 
-RunFn Setup(CLI::App& app) {
+RunFn SetupValidate(CLI::App& app) {
   auto file = std::make_shared<std::string>();
   auto strategy = std::make_shared<std::string>();
   auto seed_text = std::make_shared<std::string>();
@@ -136,6 +136,6 @@ RunFn Setup(CLI::App& app) {
 
 }  // namespace
 
-KITTWIN_COMMAND(validate, "validate", "Load a scene strictly and print what it holds", Setup);
+KITTWIN_COMMAND(validate, "validate", "Load a scene strictly and print what it holds", SetupValidate);
 
 }  // namespace kittwin::app

@@ -21,7 +21,8 @@ double ThinWidth(const geometry::Polygon& footprint);
 /// part, towards 1 for a thin crooked one.
 double Concavity(const geometry::Polygon& footprint);
 
-/// Tolerance (m) of the symmetry order: a turned outline within 0.5 mm of itself counts.
+/// Tolerance (m) of the symmetry order: a turned outline within 0.5 mm of itself counts (the
+/// scene loader's roundness check's).
 inline constexpr double kSymmetryTolerance_m = 0.0005;
 
 /// geometry::RotationalSymmetryOrder at kSymmetryTolerance_m (0: continuous, a cylinder).

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "bench/part_features.h"
 #include "geometry/polygon_ops.h"
 
 namespace kittwin::bench {
@@ -22,7 +23,7 @@ bool FullyInPocket(const scene::PartSpec& part, const Pose& X_WP, const scene::P
 
 int SymmetryOrderOf(const scene::PartSpec& part) {
   if (part.rotationally_symmetric) return 0;
-  return geometry::RotationalSymmetryOrder(part.footprint, kSymmetryTolerance_m);
+  return SymmetryOrder(part.footprint);
 }
 
 PocketScore ScoreInPocket(const scene::PartSpec& part, const Pose& X_WP,

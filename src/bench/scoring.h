@@ -24,12 +24,9 @@ struct PocketScore {
   double height_in_pocket_m = 0;  // part bottom relative to the box top (< 0: in the pocket)
 };
 
-/// Tolerance (m) of the symmetry the angle error is reduced by: the loader's roundness check's.
-constexpr double kSymmetryTolerance_m = 0.0005;
-
-/// The order of the part's rotational symmetry: geometry::RotationalSymmetryOrder of its
-/// footprint within kSymmetryTolerance_m (0 = any turn fits, as for a part declared
-/// rotationally_symmetric; 1 = none). Costs up to 64 turns of the outline: compute it once a part.
+/// The order of the part's rotational symmetry: its footprint's SymmetryOrder (part_features.h;
+/// 0 = any turn fits, as for a part declared rotationally_symmetric; 1 = none). Costs up to 64
+/// turns of the outline: compute it once a part.
 int SymmetryOrderOf(const scene::PartSpec& part);
 
 /// `X_WP` the part's true pose, `X_WH` its pocket's, `pocket` the pocket spec, `symmetry_order`

@@ -72,21 +72,13 @@ std::string Num(double v, int digits) {
 std::string Pct(double rate) { return Num(100.0 * rate, 1); }
 
 // Placed of all attempts (planner failures and broken attempts are failures).
-struct Rate {
+struct PlacedTally {
   int attempts = 0, placed = 0;
   void Add(const AttemptRecord& a) {
     ++attempts;
     placed += a.success() ? 1 : 0;
   }
-  ojson ToJson() const {
-    const Interval w = Wilson(placed, attempts);
-    ojson j;
-    j["attempts"] = attempts;
-    j["placed"] = placed;
-    j["rate"] = attempts > 0 ? static_cast<double>(placed) / attempts : 0.0;
-    j["wilson95"] = {w.lo, w.hi};
-    return j;
-  }
+  ojson ToJson() const { return RateJson(placed, attempts, "placed"); }
 };
 
 std::string FamilyOf(const PartFeatures& p) { return p.family.empty() ? "(none)" : p.family; }
@@ -155,7 +147,7 @@ std::vector<std::string> SetPictures(const SuiteSet& s) {
 }
 
 ojson SetJson(const SuiteSet& s) {
-  Rate rate;
+  PlacedTally rate;
   for (const auto& a : s.log.attempts) rate.Add(a);
   ojson j;
   j["seed"] = s.seed;
@@ -192,7 +184,7 @@ namespace {
 
 ojson Aggregate(const std::vector<SuiteSet>& sets) {
   Tally t;
-  Rate r;
+  PlacedTally r;
   for (const auto& s : sets) {
     for (const auto& a : s.log.attempts) {
       t.Add(a);
@@ -217,9 +209,9 @@ const PartFeatures& PartOf(const SuiteSet& s, const AttemptRecord& a) {
   return s.parts[a.part];
 }
 
-// Rate and failure causes per family (families sorted by name).
+// The rate and failure causes per family (families sorted by name).
 ojson Families(const std::vector<SuiteSet>& sets) {
-  std::map<std::string, Rate> rates;
+  std::map<std::string, PlacedTally> rates;
   std::map<std::string, std::map<FailureCause, int>> causes;
   std::map<std::string, int> parts;
   for (const auto& s : sets) {
@@ -247,7 +239,7 @@ ojson Families(const std::vector<SuiteSet>& sets) {
 ojson Features(const std::vector<SuiteSet>& sets) {
   ojson j;
   for (const Binning& b : Binnings()) {
-    std::map<std::string, Rate> rates;
+    std::map<std::string, PlacedTally> rates;
     std::map<std::string, int> parts;
     for (const auto& s : sets) {
       for (const auto& p : s.parts) ++parts[b.bin(p)];

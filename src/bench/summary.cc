@@ -91,17 +91,17 @@ void Tally::Add(const AttemptRecord& a) {
   }
 }
 
-namespace {
-
-ojson Rate(int success, int attempts) {
+ojson RateJson(int success, int attempts, const std::string& success_key) {
   ojson j;
-  j["success"] = success;
+  j[success_key] = success;
   j["attempts"] = attempts;
   j["rate"] = attempts > 0 ? static_cast<double>(success) / attempts : 0.0;
   const Interval w = Wilson(success, attempts);
   j["wilson95"] = {w.lo, w.hi};
   return j;
 }
+
+namespace {
 
 ojson Failures(const Tally& t) {
   ojson j = ojson::object();
@@ -209,8 +209,8 @@ ojson Summarize(const RunInfo& info, const RunLog& log) {
                                 ? static_cast<double>(all.matching_correct) / all.matching_total
                                 : 0.0}};
   j["planner_failures"] = all.planner_failures;
-  j["overall"] = Rate(all.overall_success, all.overall_attempts);
-  j["grasp_place"] = Rate(all.grasp_place_success, all.grasp_place_attempts);
+  j["overall"] = RateJson(all.overall_success, all.overall_attempts);
+  j["grasp_place"] = RateJson(all.grasp_place_success, all.grasp_place_attempts);
   // The kit at the end of each iteration: a placed part that a later attempt knocked out of its
   // pocket counts in "overall" (its own attempt succeeded) but not here.
   {
@@ -223,7 +223,7 @@ ojson Summarize(const RunInfo& info, const RunLog& log) {
     }
   }
   j["disturbed"] = disturbed;
-  j["overall_at_end"] = Rate(all.overall_success - disturbed, all.overall_attempts);
+  j["overall_at_end"] = RateJson(all.overall_success - disturbed, all.overall_attempts);
   j["complete_kits"] = complete_kits;
   j["failures"] = Failures(all);
   j["physics_faults"] = PhysicsFaults(all);
@@ -236,8 +236,8 @@ ojson Summarize(const RunInfo& info, const RunLog& log) {
     p["attempts"] = t.attempts;
     p["matching"] = {{"correct", t.matching_correct}, {"total", t.matching_total}};
     p["planner_failures"] = t.planner_failures;
-    p["overall"] = Rate(t.overall_success, t.overall_attempts);
-    p["grasp_place"] = Rate(t.grasp_place_success, t.grasp_place_attempts);
+    p["overall"] = RateJson(t.overall_success, t.overall_attempts);
+    p["grasp_place"] = RateJson(t.grasp_place_success, t.grasp_place_attempts);
     p["failures"] = Failures(t);
     p["physics_faults"] = t.physics_faults;
     p["errors"] = per_errors[i].ToJson();

@@ -34,6 +34,10 @@ struct Interval {
 };
 Interval Wilson(int success, int n, double z = 1.959963984540054);
 
+/// A rate as the results files write it: {success_key: success, "attempts", "rate", "wilson95"}.
+nlohmann::ordered_json RateJson(int success, int attempts,
+                                const std::string& success_key = "success");
+
 /// Counts over a set of attempts.
 struct Tally {
   int attempts = 0;

@@ -8,6 +8,9 @@
 
 namespace kittwin::real {
 
+/// Seconds of the steady clock since t0 (the real backend's timeouts).
+double SecondsSince(std::chrono::steady_clock::time_point t0);
+
 class SteadyClock : public hw::Clock {
  public:
   SteadyClock() : start_(std::chrono::steady_clock::now()) {}

@@ -10,15 +10,12 @@
 
 #include "common/error.h"
 #include "common/log.h"
+#include "real/real_clock.h"
 
 namespace kittwin::real {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double SecondsSince(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 std::string Hex(uint8_t v) {
   char buf[8];

@@ -6,6 +6,7 @@
 
 #include "common/error.h"
 #include "common/log.h"
+#include "real/real_clock.h"
 #include "real/tcp_socket.h"
 
 namespace kittwin::real {
@@ -14,10 +15,6 @@ namespace {
 constexpr int32_t kRobotModeRunning = 7;
 constexpr int32_t kSafetyNormal = 1;
 constexpr uint32_t kRuntimePlaying = 2;
-
-double SecondsSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 }  // namespace
 

@@ -14,6 +14,15 @@
 #include "common/error.h"
 
 namespace kittwin::render {
+
+// One mesh's buffers on the GPU (Renderer::Impl's cache holds them, so not file-local).
+struct MeshBuffers {
+  GLuint vao = 0, vbo = 0, ebo = 0;
+  GLsizei index_count = 0;
+  size_t n_vertices = 0, n_triangles = 0;
+  double signature = 0;
+};
+
 namespace {
 
 const char* kVertexShader = R"(#version 330 core
@@ -63,13 +72,6 @@ bool IsRigid(const Pose& X) {
   return (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-6 &&
          std::abs(R.determinant() - 1.0) < 1e-6;
 }
-
-struct MeshBuffers {
-  GLuint vao = 0, vbo = 0, ebo = 0;
-  GLsizei index_count = 0;
-  size_t n_vertices = 0, n_triangles = 0;
-  double signature = 0;
-};
 
 // A cheap content signature (sizes plus a sample of vertices) that catches a different mesh
 // reusing a freed mesh's address in the common cases; meshes are documented as static.

@@ -16,12 +16,6 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-std::string Num(double v) {
-  std::ostringstream ss;
-  ss << v;
-  return ss.str();
-}
-
 Pose ReadPose(const YamlReader& r, const std::string& xyz_key, const std::string& rpy_key,
               double reach_m) {
   const std::vector<double> xyz = r.Doubles(xyz_key, 3, -reach_m, reach_m);
@@ -178,7 +172,7 @@ Scene LoadScene(const std::filesystem::path& path, const LoadOptions& options) {
     cam.min_range_m = c.Double("min_range_m", 0.05, 20.0);
     cam.max_range_m = c.Double("max_range_m", 0.05, 20.0);
     if (!(cam.max_range_m > cam.min_range_m))
-      c.Fail("max_range_m", "must exceed min_range_m (" + Num(cam.min_range_m) + ")");
+      c.Fail("max_range_m", "must exceed min_range_m (" + NumberText(cam.min_range_m) + ")");
     cam.baseline_m = c.Double("baseline_m", 0.0, 1.0);
     const YamlReader n = c.Map("noise");
     cam.noise.enabled = n.Bool("enabled");
@@ -228,8 +222,8 @@ Scene LoadScene(const std::filesystem::path& path, const LoadOptions& options) {
   auto on_table = [&](const Area& a, const char* key) {
     if ((a.min_xy.array() < table_lo.array() - 1e-9).any() ||
         (a.max_xy.array() > table_hi.array() + 1e-9).any()) {
-      throw InputError(path.string() + ": " + key + ": the area [" + Num(a.min_xy.x()) + ", " +
-                       Num(a.max_xy.x()) + "] x [" + Num(a.min_xy.y()) + ", " + Num(a.max_xy.y()) +
+      throw InputError(path.string() + ": " + key + ": the area [" + NumberText(a.min_xy.x()) + ", " +
+                       NumberText(a.max_xy.x()) + "] x [" + NumberText(a.min_xy.y()) + ", " + NumberText(a.max_xy.y()) +
                        "] m is not on the table");
     }
   };
@@ -240,18 +234,18 @@ Scene LoadScene(const std::filesystem::path& path, const LoadOptions& options) {
   if (!parts_box.intersection(box_box).isEmpty() &&
       (parts_box.intersection(box_box).sizes().array() > 1e-9).all()) {
     const Eigen::AlignedBox2d o = parts_box.intersection(box_box);
-    throw InputError(path.string() + ": box_area: overlaps parts_area in [" + Num(o.min().x()) +
-                     ", " + Num(o.max().x()) + "] x [" + Num(o.min().y()) + ", " +
-                     Num(o.max().y()) + "] m (parts would be laid under the box)");
+    throw InputError(path.string() + ": box_area: overlaps parts_area in [" + NumberText(o.min().x()) +
+                     ", " + NumberText(o.max().x()) + "] x [" + NumberText(o.min().y()) + ", " +
+                     NumberText(o.max().y()) + "] m (parts would be laid under the box)");
   }
   const Eigen::Vector2d box_ext = TurnedExtents(s.box.size_m.x(), s.box.size_m.y(),
                                                 s.box_area.yaw_min_rad, s.box_area.yaw_max_rad);
   const Eigen::Vector2d box_room = s.box_area.max_xy - s.box_area.min_xy;
   if ((box_ext.array() > box_room.array()).any()) {
-    throw InputError(path.string() + ": box_area: the " + Num(s.box.size_m.x() * 1000) + " x " +
-                     Num(s.box.size_m.y() * 1000) + " mm plate, turned within yaw_deg, needs " +
-                     Num(box_ext.x()) + " x " + Num(box_ext.y()) + " m but the area is " +
-                     Num(box_room.x()) + " x " + Num(box_room.y()) + " m");
+    throw InputError(path.string() + ": box_area: the " + NumberText(s.box.size_m.x() * 1000) + " x " +
+                     NumberText(s.box.size_m.y() * 1000) + " mm plate, turned within yaw_deg, needs " +
+                     NumberText(box_ext.x()) + " x " + NumberText(box_ext.y()) + " m but the area is " +
+                     NumberText(box_room.x()) + " x " + NumberText(box_room.y()) + " m");
   }
   for (size_t i = 0; i < s.parts.size(); ++i) {
     const Eigen::AlignedBox2d b = geometry::Bounds(s.parts[i].footprint);

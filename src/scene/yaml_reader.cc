@@ -10,6 +10,13 @@
 #include "common/error.h"
 
 namespace kittwin::scene {
+
+std::string NumberText(double v) {
+  std::ostringstream ss;
+  ss << v;
+  return ss.str();
+}
+
 namespace {
 
 std::string Lower(std::string s) {
@@ -25,12 +32,6 @@ std::string TypeName(const YAML::Node& n) {
   if (n.IsSequence()) return "a list";
   if (n.IsMap()) return "a map";
   return "unknown";
-}
-
-std::string Num(double v) {
-  std::ostringstream ss;
-  ss << v;
-  return ss.str();
 }
 
 // Throws InputError for the first key that appears twice in one map (yaml-cpp keeps the first).
@@ -205,7 +206,7 @@ double YamlReader::ParseDouble(const YAML::Node& n, const std::string& key_path,
   errno = 0;
   const double v = std::strtod(begin, &end);
   if (end == begin || *end != '\0' || errno != 0 || !std::isfinite(v)) fail("is not a number");
-  if (v < lo || v > hi) fail("is outside [" + Num(lo) + ", " + Num(hi) + "]");
+  if (v < lo || v > hi) fail("is outside [" + NumberText(lo) + ", " + NumberText(hi) + "]");
   return v;
 }
 

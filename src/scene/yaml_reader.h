@@ -17,6 +17,9 @@
 
 namespace kittwin::scene {
 
+/// A number as the scene's messages print it (ostream's default, e.g. 0.002 or 1e-05).
+std::string NumberText(double v);
+
 class YamlReader {
  public:
   /// Parses `file` and returns a reader on its root map. InputError if it is missing, larger

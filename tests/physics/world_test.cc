@@ -338,9 +338,11 @@ TEST_F(WorldTest, WithoutPartAnchorsEveryPartAtRestInItsPocketFallsAsleep) {
       w.StepFor(8.0);
       const bool asleep =
           w.TruePartVelocity(i).norm() == 0.0 && w.TruePartAngularVelocity(i).norm() == 0.0;
-      if (!anchors) EXPECT_TRUE(asleep) << s.parts[i].name << " still awake after 8 s";
-      if (anchors && !asleep)
+      if (!anchors) {
+        EXPECT_TRUE(asleep) << s.parts[i].name << " still awake after 8 s";
+      } else if (!asleep) {
         std::printf("with part anchors %s is awake after 8 s in its pocket\n", s.parts[i].name.c_str());
+      }
     }
   }
 }
@@ -398,7 +400,6 @@ TEST_F(WorldTest, ARobotLinkThatTouchesSomethingIsSolvedNotMovedFreely) {
   const int tool = w.FindLink("tool_point");
   const Pose X_FT = w.LinkPose(w.FindLink("flange")).inverse() * w.LinkPose(tool);
   robot::JointVector q = (robot::JointVector() << 0.0, -1.4, 1.6, -1.77, -1.57, 0.0).finished();
-  const double dt = w.options().step_s;
   int64_t touching_steps = 0, touching_free = 0;
   double lowest_link_z = 1e9;
   for (int n = 0; n < 720; ++n) {  // the tool point from 0.25 m to -0.05 m over the table in 3 s
