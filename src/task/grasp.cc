@@ -167,7 +167,7 @@ void Grasping::Update(Hold& h, const Blob& again, Looked& l, AttemptReport& a) {
 }
 
 void Grasping::RaiseForRelease(Hold& h, const Blob& hole, double release_gap_m,
-                               double max_release_raise_m) {
+                               double max_raise_m) {
   // The final grasp, from the same pose as the last one; the part's centroid is `shift` away
   // from the tool point. Where the release over the pocket would have to be raised (its closed
   // fingers meet a placed part lower down; the part would then fall onto the rim), the part is
@@ -181,7 +181,7 @@ void Grasping::RaiseForRelease(Hold& h, const Blob& hole, double release_gap_m,
   const Eigen::Vector2d xy = hole.centroid_W - CarriedOffset(h.shift, h.yaw, yaw_p);
   const double z =
       hole.top_z_W + release_gap_m + hand_.GraspToolZ(h.support_z) - (h.top_z - h.height);
-  const double need = hand_.PredictReleaseRaise(xy, yaw_p, z, max_release_raise_m);
+  const double need = hand_.PredictReleaseRaise(xy, yaw_p, z, max_raise_m);
   const double hold = p_.raised_grasp_hold_m >= 0 ? p_.raised_grasp_hold_m : hand_.RaisedGraspHold();
   const double room = h.top_z - h.support_z - hand_.params().fingertip_clearance_m - hold;
   const double cap = p_.max_grasp_raise_m > 0 ? p_.max_grasp_raise_m : need;

@@ -64,8 +64,9 @@ class Grasping {
   /// false when the attempt ended.
   bool Measure(Hold& h, const Pose& X_look, AttemptReport& a);
   /// The final grasp raised (max_grasp_raise_m) where its release over `hole` (release_gap_m
-  /// over its top) would have to be raised to clear the placed parts (up to max_release_raise_m).
-  void RaiseForRelease(Hold& h, const Blob& hole, double release_gap_m, double max_release_raise_m);
+  /// over its top) would have to be raised to clear the placed parts (up to max_raise_m,
+  /// Placing::ReleaseRaiseCap).
+  void RaiseForRelease(Hold& h, const Blob& hole, double release_gap_m, double max_raise_m);
   /// The final grasp and the lift to the transit height; false when the attempt ended.
   bool Final(Hold& h, AttemptReport& a);
   /// Approach, descend and close on `target` from h's pose (preshaped); *held: the fingers hold.

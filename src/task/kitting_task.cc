@@ -39,7 +39,8 @@ void KittingTask::Attempt(int obj, AttemptReport& a) {
   ports_.Event(TaskEvent::kBeforeFirstGrasp, a);
   if (!grasping_.Measure(h, X_look, a)) return;
   // 3. The final grasp (raised where its release would otherwise be), and the lift.
-  grasping_.RaiseForRelease(h, overview_hole, p_.place.release_gap_m, p_.place.max_release_raise_m);
+  grasping_.RaiseForRelease(h, overview_hole, p_.place.release_gap_m,
+                            placing_.ReleaseRaiseCap(overview_hole));
   if (!grasping_.Final(h, a)) return;
   // 4.-5. Close look above the matched hole, ICP for the rotation, the shift carried along;
   // place, release, retreat; with the closed loop, look at the result and correct it.

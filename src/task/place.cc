@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "common/error.h"
 #include "common/log.h"
+#include "task/measured_limits.h"
 #include "task/task_geometry.h"
 
 namespace kittwin::task {
@@ -14,24 +16,29 @@ PlaceParams PlaceParams::Read(const ParamSet& p, bool improved, const HandParams
   PlaceParams s;
   if (improved) {
     s.closed_loop_place = true;
-    s.max_release_raise_m = 0.012;
-    s.max_regrasp_raise_m = 0.012;
+    s.max_release_raise_m = -1;  // up to the tallest placed part
+    s.max_regrasp_raise_m = -1;  // up to what the part's height allows
     s.release_past_placed = true;
-    s.insert_depth_m = 0.005;
+    s.insert_depth_m = -1;  // the fingertips a release gap over the plate
+    s.place_tolerance_m = -1;          // half the box's clearance
+    s.place_angle_tolerance_rad = -1;  // the turn that moves the farthest corner that much
     s.max_place_corrections = 4;
   }
   s.closed_loop_place = p.Bool("closed_loop_place", s.closed_loop_place);
   s.max_place_corrections = p.Int("max_place_corrections", s.max_place_corrections, 0, 10);
-  s.max_release_raise_m = p.Double("max_release_raise_m", s.max_release_raise_m, 0.0, 0.05);
-  s.max_regrasp_raise_m = p.Double("max_regrasp_raise_m", s.max_regrasp_raise_m, 0.0, 0.05);
+  s.max_release_raise_m = p.Double("max_release_raise_m", s.max_release_raise_m, -1.0, 0.05);
+  s.max_regrasp_raise_m = p.Double("max_regrasp_raise_m", s.max_regrasp_raise_m, -1.0, 0.05);
   s.release_past_placed = p.Bool("release_past_placed", s.release_past_placed);
-  s.insert_depth_m = p.Double("insert_depth_m", s.insert_depth_m, 0.0, 0.05);
+  s.insert_depth_m = p.Double("insert_depth_m", s.insert_depth_m, -1.0, 0.05);
   s.seated_check = p.Bool("seated_check", s.seated_check);
   s.seated_margin_m = p.Double("seated_margin_m", s.seated_margin_m, 0.0, 0.05);
-  s.place_tolerance_m = p.Double("place_tolerance_m", s.place_tolerance_m, 0.0, 0.05);
+  s.place_tolerance_m = p.Double("place_tolerance_m", s.place_tolerance_m, -1.0, 0.05);
   s.place_angle_tolerance_rad =
-      p.Double("place_angle_tolerance_rad", s.place_angle_tolerance_rad, 0.0, 1.0);
+      p.Double("place_angle_tolerance_rad", s.place_angle_tolerance_rad, -1.0, 1.0);
   s.release_gap_m = p.Double("release_gap_m", s.release_gap_m, -0.05, 0.1);
+  if (s.insert_depth_m < 0) {
+    s.insert_depth_m = std::max(0.0, hand.fingertip_clearance_m - std::max(s.release_gap_m, 0.002));
+  }
   if (s.insert_depth_m > 0 && s.insert_depth_m > hand.fingertip_clearance_m - 0.002 + 1e-12) {
     throw InputError(p.context() + ": key 'insert_depth_m' (" +
                      std::to_string(s.insert_depth_m * 1000) +
@@ -46,7 +53,7 @@ constexpr double kReleaseRaiseStep = 0.004;  // m, steps of a higher release (ma
 }  // namespace
 
 PlaceVerdict JudgePlace(const Blob& seen, const Blob& hole, double height, double rotation,
-                        const PlaceParams& p) {
+                        const PlaceParams& p, double expected_gap_m) {
   PlaceVerdict v;
   v.offset_W = hole.centroid_W - seen.centroid_W;
   // Seated: its top is sunk by the whole pocket depth, within seated_margin_m, below where
@@ -55,8 +62,12 @@ PlaceVerdict JudgePlace(const Blob& seen, const Blob& hole, double height, doubl
   // tipped into the pocket with one edge on the rim is sunk by only part of the depth.
   v.sunk_m = hole.top_z_W + height - seen.top_z_W;
   v.seated = p.seated_check && v.sunk_m > std::abs(hole.step_m) - p.seated_margin_m;
-  v.within_tolerance =
-      v.offset_W.norm() <= p.place_tolerance_m && std::abs(rotation) <= p.place_angle_tolerance_rad;
+  const double shift_tol =
+      p.place_tolerance_m >= 0 ? p.place_tolerance_m : PlaceShiftTolerance(expected_gap_m);
+  const double turn_tol = p.place_angle_tolerance_rad >= 0
+                              ? p.place_angle_tolerance_rad
+                              : PlaceTurnTolerance(shift_tol, hole.outline_W, hole.centroid_W);
+  v.within_tolerance = v.offset_W.norm() <= shift_tol && std::abs(rotation) <= turn_tol;
   return v;
 }
 
@@ -119,7 +130,7 @@ Move Placing::Release(const Blob& hole, double yaw, const Eigen::Vector2d& xy, d
       m != Move::kOk) {
     return m;
   }
-  const MotionPlan down = PlanDescent(xy, yaw, z, a);
+  const MotionPlan down = PlanDescent(hole, xy, yaw, z, a);
   if (!down.ok()) {
     a.status = AttemptStatus::kPlanner;
     a.planner = down.outcome;
@@ -160,26 +171,39 @@ MotionPlan Placing::PlanPastPlaced(const robot::JointVector& q, const Eigen::Vec
   return m;
 }
 
-MotionPlan Placing::PlanDescent(const Eigen::Vector2d& xy, double yaw, double z, AttemptReport& a) {
+double Placing::ReleaseRaiseCap(const Blob& hole) const {
+  if (p_.max_release_raise_m >= 0) return p_.max_release_raise_m;
+  // Raised by the tallest placed part's height over the plate, the fingertips (before the raise
+  // a release gap and a fingertip clearance over the plate) clear them all by more than the
+  // planner's margin: higher would meet nothing more.
+  double cap = 0.0;
+  for (const PerceivedObstacle& o : obstacles_.placed()) {
+    cap = std::max(cap, o.z_max_m - hole.top_z_W);
+  }
+  return cap;
+}
+
+MotionPlan Placing::PlanDescent(const Blob& hole, const Eigen::Vector2d& xy, double yaw, double z,
+                                AttemptReport& a) {
   // Next to a part that stands proud of the plate the fingers around this one may not reach
   // the release height: let go higher, by up to max_release_raise_m, rather than hit it.
   // (max_release_raise_m 0: the descent itself does not count the placed parts; the closed
   // fingers wrap the held part, and the release's narrow opening keeps clear of them.)
   const robot::JointVector q = ports_.hw.arm->GetState().q;
   const bool none_placed = obstacles_.placed().empty();
-  if (p_.max_release_raise_m <= 0 && !none_placed) return PlanPastPlaced(q, xy, yaw, z, a);
+  if (p_.max_release_raise_m == 0 && !none_placed) return PlanPastPlaced(q, xy, yaw, z, a);
+  const double cap = ReleaseRaiseCap(hole);
   MotionPlan down;
   for (double raise = 0.0;; raise += kReleaseRaiseStep) {
     down = PlanDown(q, xy, yaw, z + raise, a);
-    if (down.ok() || none_placed || raise + kReleaseRaiseStep > p_.max_release_raise_m + 1e-9)
-      break;
+    if (down.ok() || none_placed || raise + kReleaseRaiseStep > cap + 1e-9) break;
     KITTWIN_LOG(kDebug,
                 "descend to " << (z + raise) << " m: " << down.message << "; letting go higher");
   }
   // No height clears the placed parts (they are perceived with the planner's margin, and
   // the closed fingers wrap the held part): descend past them rather than give up.
   if (!down.ok() && !none_placed && p_.release_past_placed) {
-    KITTWIN_LOG(kDebug, "descend to " << z << " m: no height up to " << p_.max_release_raise_m
+    KITTWIN_LOG(kDebug, "descend to " << z << " m: no height up to " << cap
                                       << " m clears the placed parts; past them");
     down = PlanPastPlaced(q, xy, yaw, z, a);
   }
@@ -229,7 +253,7 @@ Placing::Loop Placing::Correct(Hold& h, const Blob& hole, double* yaw, AttemptRe
   }
   *in_box = Standing(obj, seen->outline_W, hole.top_z_W - std::abs(hole.step_m), seen->top_z_W);
   const double rot = looks_.Rotation(*seen, hole);
-  const PlaceVerdict v = JudgePlace(*seen, hole, h.height, rot, p_);
+  const PlaceVerdict v = JudgePlace(*seen, hole, h.height, rot, p_, ports_.cell.expected_gap_m);
   KITTWIN_LOG(kDebug, "check place of object " << obj << ": off by " << v.offset_W.norm() * 1000
                                                << " mm, turned " << rot * 180 / M_PI
                                                << " deg, sunk " << v.sunk_m * 1000 << " mm");
@@ -268,7 +292,9 @@ bool Placing::ClearRegrasp(Hold& h, const Blob& seen) {
   // it is rather than knock them out of their pockets.
   if (!obstacles_.placed_are_obstacles() || obstacles_.placed().empty()) return true;
   const double base_z = h.support_z;
-  for (double raise = 0.0; raise <= p_.max_regrasp_raise_m + 1e-9; raise += kReleaseRaiseStep) {
+  const double cap = p_.max_regrasp_raise_m >= 0 ? p_.max_regrasp_raise_m
+                                                 : std::numeric_limits<double>::infinity();
+  for (double raise = 0.0; raise <= cap + 1e-9; raise += kReleaseRaiseStep) {
     h.support_z = base_z + raise;
     double yaw_try = h.yaw;
     if (h.support_z + 2 * hand_.params().fingertip_clearance_m > h.top_z) break;  // too little

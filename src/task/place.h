@@ -21,22 +21,33 @@ namespace kittwin::task {
 struct PlaceParams {
   bool closed_loop_place = false;  // look at the placed part and correct it
   int max_place_corrections = 0;
-  double max_release_raise_m = 0.0;  // when the fingers would meet one: release higher, up to this
-  double max_regrasp_raise_m = 0.0;  //   and a correction's grasp higher over the plate, up to this
+  // When the fingers would meet a placed part: release higher, up to max_release_raise_m (0: the
+  // descent does not count the placed parts; < 0, improved: up to the tallest placed part's top
+  // over the plate, where nothing is left to meet), and a correction's grasp higher over the
+  // plate, up to max_regrasp_raise_m (< 0, improved: no cap but the part's own height, which
+  // must leave two fingertip clearances under its top).
+  double max_release_raise_m = 0.0;
+  double max_regrasp_raise_m = 0.0;
   bool release_past_placed = false;  //   no height clears them: descend past them all the same
   // After the descent over the pocket, lower the part this far below the plate top before
   // letting go (the fingers checked against the placed parts only; less where they would meet
   // one): the pocket's walls then hold it while the fingers open. At most
-  // fingertip_clearance_m - 2 mm, so that the fingertips stay over the plate.
+  // fingertip_clearance_m - 2 mm, so that the fingertips stay over the plate. < 0 (improved):
+  // fingertip_clearance_m - release_gap_m (at least 2 mm), which leaves the fingertips as high
+  // over the plate as a release's gap leaves a part's bottom (5 mm in the paper cell).
   double insert_depth_m = 0.0;
   bool seated_check = true;           // closed loop: a part whose top is sunk is in
   double seated_margin_m = 0.002;     //   (sunk by the pocket depth less this margin)
-  double place_tolerance_m = 0.0012;  // closed loop: centroid offset that triggers a correction
-  double place_angle_tolerance_rad = 0.03;  // closed loop: rotation that triggers a correction
+  // Closed loop: the centroid offset and the rotation beyond which a part that is not seated is
+  // corrected. < 0 (improved): half the box's clearance per side, and the turn that moves the
+  // hole outline's farthest point that much (measured_limits.h PlaceShiftTolerance,
+  // PlaceTurnTolerance).
+  double place_tolerance_m = 0.0012;
+  double place_angle_tolerance_rad = 0.03;
   double release_gap_m = 0.003;             // part bottom above the box top when released
   /// Declared keys: the field names; InputError for an insert_depth_m deeper than the hand's
-  /// fingertip_clearance_m - 2 mm. `improved`: the closed loop with 4 corrections, releases up to
-  /// 12 mm higher or past the placed parts, 5 mm into the pocket.
+  /// fingertip_clearance_m - 2 mm. `improved`: the closed loop with 4 corrections, releases
+  /// higher or past the placed parts, into the pocket, each limit derived (< 0).
   static PlaceParams Read(const ParamSet& p, bool improved, const HandParams& hand);
 };
 
@@ -50,9 +61,10 @@ struct PlaceVerdict {
   bool in() const { return seated || within_tolerance; }  // else: pick it up and place it again
 };
 /// `seen`: the part as the check look saw it; `height`: its height as first seen; `rotation`:
-/// ICP's turn of `seen` onto `hole` (rad).
+/// ICP's turn of `seen` onto `hole` (rad); `expected_gap_m`: the box's clearance per side (for
+/// the derived tolerances).
 PlaceVerdict JudgePlace(const Blob& seen, const Blob& hole, double height, double rotation,
-                        const PlaceParams& p);
+                        const PlaceParams& p, double expected_gap_m);
 
 class Placing {
  public:
@@ -63,6 +75,9 @@ class Placing {
   /// carried along), released there, then with closed_loop_place looked at and corrected. The
   /// attempt ends kPlaced at "done", or where a step failed.
   void Carry(Hold& h, const Blob& overview_hole, AttemptReport& a);
+  /// How much higher than planned a release over `hole` may let go (max_release_raise_m, or
+  /// derived from the parts placed so far).
+  double ReleaseRaiseCap(const Blob& hole) const;
 
  private:
   enum class Loop { kAgain, kDone, kEnded };
@@ -70,7 +85,8 @@ class Placing {
   Move Release(const Blob& hole, double yaw, const Eigen::Vector2d& xy, double z, AttemptReport& a);
   /// The descent to z, let go higher (max_release_raise_m) or past the placed parts
   /// (release_past_placed) where the fingers would meet one.
-  MotionPlan PlanDescent(const Eigen::Vector2d& xy, double yaw, double z, AttemptReport& a);
+  MotionPlan PlanDescent(const Blob& hole, const Eigen::Vector2d& xy, double yaw, double z,
+                         AttemptReport& a);
   MotionPlan PlanDown(const robot::JointVector& q, const Eigen::Vector2d& xy, double yaw, double z,
                       AttemptReport& a);
   MotionPlan PlanPastPlaced(const robot::JointVector& q, const Eigen::Vector2d& xy, double yaw,

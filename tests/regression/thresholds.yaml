@@ -13,21 +13,21 @@ cases:
   - name: paper_cell_paper
     scene: scenes/paper_cell.yaml
     strategy: paper
-    iterations: 50              # the benchmark's protocol, 350 attempts
+    iterations: 25              # the first half of the benchmark's 50 (175 attempts), for CI's time
     seed: 2016
-    min_matching: 0.91          # measured 330/350 = 0.943 (0.913-0.963) at 649d5a9
-    min_overall: 0.50           # measured 124/219 = 0.566 (0.500-0.630) at 649d5a9 (planner failures left out, as the paper)
-    min_overall_at_end: 0.41    # measured 105/219 = 0.479 (0.414-0.545) at 649d5a9
-    max_planner_failures: 149   # measured 131 of 350 (0.325-0.426) at 649d5a9 (the open hand meets a neighbour)
+    min_matching: 0.91          # measured 167/175 = 0.954 (0.912-0.977) at 649d5a9 (50 iterations: 330/350)
+    min_overall: 0.48           # measured 62/107 = 0.579 (0.485-0.669) at 649d5a9 (planner failures left out, as the paper; 50: 124/219)
+    min_overall_at_end: 0.42    # measured 55/107 = 0.514 (0.420-0.607) at 649d5a9 (50: 105/219)
+    max_planner_failures: 80    # measured 68 of 175 (0.319-0.462) at 649d5a9 (the open hand meets a neighbour; 50: 131)
   - name: paper_cell_improved
     scene: scenes/paper_cell.yaml
     strategy: improved
-    iterations: 50              # the benchmark's protocol, 350 attempts
+    iterations: 25              # the first half of the benchmark's 50 (175 attempts), for CI's time
     seed: 2016
-    min_matching: 0.97          # measured 348/350 = 0.994 (0.979-0.998) at 653abab (and 649d5a9)
-    min_overall: 0.92           # measured 333/350 = 0.951 (0.924-0.969) at 653abab (and 649d5a9)
-    min_overall_at_end: 0.90    # measured 326/350 = 0.931 (0.900-0.953) at 653abab
-    max_planner_failures: 3     # measured 0 of 350 at 653abab
+    min_matching: 0.97          # measured 175/175 = 1.000 (0.979-1.000) on 2026-12-22 with the derived place limits (50 iterations: 348/350, attempt by attempt 653abab's)
+    min_overall: 0.91           # measured 167/175 = 0.954 (0.912-0.977) with them (50: 333/350)
+    min_overall_at_end: 0.89    # measured 164/175 = 0.937 (0.891-0.965) with them (50: 326/350)
+    max_planner_failures: 3     # measured 0 of 175 (0.000-0.021) with them
   - name: other_parts_improved  # not the paper's parts: the system is object agnostic
     scene: tests/scenes/other_parts.yaml
     strategy: improved

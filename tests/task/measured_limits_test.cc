@@ -24,5 +24,20 @@ TEST(MeasuredLimits, DriftIsTheRatioOfTheLastTwoMoves) {
   EXPECT_EQ(DriftFraction({0.002, 0.0}, Eigen::Vector2d::Zero()), 0.0);  // no earlier move
 }
 
+TEST(MeasuredLimits, APlacedPartMayBeLeftHalfTheClearanceOffAndTurnedLessTheLargerItIs) {
+  EXPECT_NEAR(PlaceShiftTolerance(0.00225), 0.001125, 1e-15);  // the paper's 4-5 mm gap
+  EXPECT_EQ(PlaceShiftTolerance(-0.001), 0.0);
+  // A 60 mm square's corners are 42.4 mm out: a turn of 1.125 / 42.4 rad moves them 1.125 mm.
+  const std::vector<Eigen::Vector2d> big{{-0.03, -0.03}, {0.03, -0.03}, {0.03, 0.03}, {-0.03, 0.03}};
+  const double t_big = PlaceTurnTolerance(0.001125, big, Eigen::Vector2d::Zero());
+  EXPECT_NEAR(t_big, std::atan2(0.001125, 0.03 * std::sqrt(2.0)), 1e-12);
+  std::vector<Eigen::Vector2d> small = big;
+  for (Eigen::Vector2d& q : small) q /= 3.0;  // a 20 mm square turns three times as far
+  EXPECT_NEAR(PlaceTurnTolerance(0.001125, small, Eigen::Vector2d::Zero()),
+              std::atan2(0.001125, 0.01 * std::sqrt(2.0)), 1e-12);
+  EXPECT_GT(PlaceTurnTolerance(0.001125, small, Eigen::Vector2d::Zero()), 2.9 * t_big);
+  EXPECT_TRUE(std::isinf(PlaceTurnTolerance(0.001, {}, Eigen::Vector2d::Zero())));
+}
+
 }  // namespace
 }  // namespace kittwin::task

@@ -32,8 +32,12 @@ TEST(StrategyParams, ImprovedHasEveryImprovementOnAndEachSwitchesAlone) {
               p.moves.check_trajectories && p.place.closed_loop_place &&
               p.obstacles.placed_as_obstacles && p.hand.check_hold && p.place.release_past_placed);
   EXPECT_GT(p.order.max_pick_retries, 0);
-  EXPECT_GT(p.place.insert_depth_m, 0.0);
+  // Derived: the fingertips as high over the plate as a release's gap (5 mm in), the
+  // tolerances from the box's clearance; the box release narrower than a release.
+  EXPECT_NEAR(p.place.insert_depth_m, p.hand.fingertip_clearance_m - p.place.release_gap_m, 1e-12);
   EXPECT_LT(p.hand.box_release_margin, p.hand.release_margin);
+  EXPECT_LT(p.place.place_tolerance_m, 0.0);
+  EXPECT_LT(p.place.place_angle_tolerance_rad, 0.0);
   ParamSet only_icp("scene.yaml: strategy");
   only_icp.Set("robust_icp", "true");
   p = StrategyParams::FromParamSet("paper", only_icp);
