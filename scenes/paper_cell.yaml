@@ -100,3 +100,26 @@ planning:
 physics:
   step_s: 0.004166666666666667   # 240 Hz
   margin_m: 0.0005               # collision margin, hulls shrunk by it (engineering notes)
+
+# Camera calibration (kittwin calibrate, docs/hardware.md): a printed chessboard laid on the
+# table between the parts area and the box area, and the views the arm takes of it. The plate
+# is not a physics body (3 mm thick, nothing touches it); only the calibration renders it.
+calibration:
+  plate:
+    inner_corners: [9, 6]   # 10 x 7 squares
+    square_mm: 25.0
+    border_mm: 20.0         # white margin: the plate is 290 x 215 mm
+    thickness_mm: 3.0
+    centre_m: [0.65, -0.025]
+    yaw_deg: 0.0
+  poses: 25                    # seeds 1-5: 18-23 used, mount to 1.0 mm and 0.08 deg
+  view_height_m: [0.35, 0.65]  # camera above the plate's face
+  tilt_max_deg: 45.0           # steep views pin the focal length (25 deg: mount to 3.4 mm)
+
+# How the simulated cell differs from its description (off here: the whole error model is
+# switched on together). hand_eye: a bracket bolted on by hand (docs/hardware.md).
+errors:
+  hand_eye:
+    enabled: false
+    translation_mm: 2.0     # per flange axis, 1 sigma
+    rotation_deg: 0.5       # per axis, 1 sigma

@@ -6,6 +6,7 @@
 
 #include "common/error.h"
 #include "geometry/polygon_ops.h"
+#include "scene/calibration_section.h"
 #include "scene/kitting_box.h"
 #include "scene/part_entry.h"
 #include "scene/parts.h"
@@ -174,6 +175,7 @@ Scene LoadScene(const std::filesystem::path& path, const LoadOptions& options) {
     if (!(cam.max_range_m > cam.min_range_m))
       c.Fail("max_range_m", "must exceed min_range_m (" + NumberText(cam.min_range_m) + ")");
     cam.baseline_m = c.Double("baseline_m", 0.0, 1.0);
+    if (c.Has("calibration_file")) cam.calibration_file = c.ExistingFile("calibration_file");
     const YamlReader n = c.Map("noise");
     cam.noise.enabled = n.Bool("enabled");
     cam.noise.quantization = n.Bool("quantization");
@@ -213,6 +215,8 @@ Scene LoadScene(const std::filesystem::path& path, const LoadOptions& options) {
   section("planning", s.planning);
   section("physics", s.physics);
   section("hardware", s.hardware);
+  ReadCalibrationSection(root, s);
+  ReadErrorSection(root, s);
   root.RejectUnknown();
 
   // Cross checks: the areas lie on the table, do not overlap, and can hold what goes there.

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -89,6 +90,48 @@ struct CameraSpec {
   double max_range_m = 1.4;
   double baseline_m = 0.075;
   NoiseSpec noise;
+  /// camera.calibration_file: the result of `kittwin calibrate` the task uses instead of K and
+  /// X_FC above (empty: the nominal ones). Resolved, not read, by the scene loader.
+  std::filesystem::path calibration_file;
+};
+
+/// A printed chessboard lying on the table: cols x rows inner corners, square_m squares, a white
+/// border of border_m around the (cols + 1) x (rows + 1) squares. Frame P: the plate's top face
+/// centre, x along the cols, z up; its pose in W is (centre_xy, table top, yaw).
+struct CalibrationPlateSpec {
+  int cols = 9, rows = 6;
+  double square_m = 0.025;
+  double border_m = 0.02;
+  double thickness_m = 0.003;
+  Eigen::Vector2d centre_xy = Eigen::Vector2d::Zero();
+  double yaw_rad = 0.0;
+  /// Extent of the plate in x and y (m).
+  Eigen::Vector2d size_m() const {
+    return {(cols + 1) * square_m + 2 * border_m, (rows + 1) * square_m + 2 * border_m};
+  }
+};
+
+/// The scene's calibration: section (optional): the plate and the views `kittwin calibrate`
+/// takes of it, camera heights above the plate and the largest tilt of the view from vertical.
+struct CalibrationSpec {
+  bool present = false;
+  CalibrationPlateSpec plate;
+  int poses = 15;
+  double height_min_m = 0.45, height_max_m = 0.65;
+  double tilt_max_rad = 25.0 * M_PI / 180.0;
+};
+
+/// errors.hand_eye: the true camera mount differs from camera.mount_* by a draw (per axis
+/// N(0, sigma) in translation, and per axis of a rotation vector) from the run's seed.
+struct HandEyeErrorSpec {
+  bool enabled = false;
+  double translation_sigma_m = 0.0;
+  double rotation_sigma_rad = 0.0;
+};
+
+/// The errors: section (optional): how the simulated cell differs from its description.
+struct ErrorSpec {
+  HandEyeErrorSpec hand_eye;
 };
 
 /// A named camera pose in W (OpenCV camera frame) used for overview and close-up shots.
@@ -120,6 +163,8 @@ struct Scene {
   /// The view named `name`, or nullptr.
   const View* FindView(const std::string& name) const;
   std::string backend;  // "sim" or "real"
+  CalibrationSpec calibration;
+  ErrorSpec errors;
   ParamSet vision, strategy, planning, physics, hardware;
   /// z of the table top in W.
   double table_top_z() const { return table.X_WT.translation().z(); }
