@@ -13,6 +13,7 @@
 #include "render/renderer.h"
 #include "robot/urdf_loader.h"
 #include "scene/layout.h"
+#include "sim/cell_errors.h"
 #include "sim/sim_camera.h"
 #include "sim/sim_cell.h"
 #include "task/kitting_task.h"
@@ -109,7 +110,9 @@ IterationOutcome SimIterationRunner::Run(int iteration, const fs::path& run_dir,
   sim::SimCell cell(scene, layout, impl_->arm, impl_->gripper, impl_->world_options);
   if (impl_->options.start_q) cell.arm().ResetTo(*impl_->options.start_q);
   if (!impl_->renderer) impl_->renderer = std::make_shared<render::Renderer>();
-  sim::SimCamera sim_camera(cell.world(), scene.camera, it.Derive("sensor"), {}, &cell.clock(),
+  scene::CameraSpec true_camera = scene.camera;  // the mount as built (errors.hand_eye)
+  true_camera.X_FC = sim::TrueCameraMount(scene, impl_->options.seed);
+  sim::SimCamera sim_camera(cell.world(), true_camera, it.Derive("sensor"), {}, &cell.clock(),
                             impl_->renderer);
   StageTimes times;
   TimedCamera camera(sim_camera, times.render);

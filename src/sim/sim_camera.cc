@@ -128,6 +128,11 @@ DepthFrame SimCamera::DoCapture() {
     if (std::find(rendered_.begin(), rendered_.end(), b.mesh) == rendered_.end())
       rendered_.push_back(b.mesh);
   }
+  for (const auto& m : options_.extra_meshes) {
+    meshes.push_back(m);
+    if (std::find(rendered_.begin(), rendered_.end(), m.mesh) == rendered_.end())
+      rendered_.push_back(m.mesh);
+  }
   renderer_->RenderInto(meshes, TrueCameraPose(), camera_.K, /*with_colour=*/true, &last_view_);
   DepthFrame frame = model_.Apply(last_view_, rng_);
   frame.timestamp_us = static_cast<int64_t>(std::llround(world_.time_s() * 1e6));

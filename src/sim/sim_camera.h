@@ -46,6 +46,9 @@ struct SimCameraOptions {
   /// 0: Capture returns at once. > 0 (e.g. 1/30): Capture first advances `clock` (when given)
   /// to the next multiple of the period, as a real device blocks until its next frame.
   double frame_period_s = 0.0;
+  /// Static meshes that are not physics bodies (the calibration plate), rendered with the
+  /// world's; they must outlive the camera.
+  std::vector<render::PosedMesh> extra_meshes;
 };
 
 class SimCamera : public hw::RgbdCamera {
