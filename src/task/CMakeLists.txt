@@ -6,7 +6,7 @@ set(KITTWIN_TASK_SOURCES strategy_params.cc task_report.cc order.cc moves.cc obs
     kitting_task.cc)
 set(KITTWIN_TASK_DEPS kittwin_hw kittwin_robot kittwin_geometry kittwin_common Eigen3::Eigen)
 if(TARGET kittwin_vision)
-  list(APPEND KITTWIN_TASK_SOURCES vision_perception.cc)
+  list(APPEND KITTWIN_TASK_SOURCES vision_perception.cc camera_calibration.cc)
   list(APPEND KITTWIN_TASK_DEPS kittwin_vision)
 endif()
 if(TARGET kittwin_planning AND EXISTS ${PROJECT_SOURCE_DIR}/src/planning/planner.cc

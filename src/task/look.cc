@@ -37,6 +37,9 @@ Looks::Looks(const TaskPorts& ports, Moves& moves, const LookParams& p)
 PosedFrame Looks::Capture(const std::string& step) {
   PosedFrame pf;
   pf.frame = ports_.hw.camera->Capture();
+  // The intrinsics the cell description gives (nominal or calibrated), not the device's own.
+  const CameraIntrinsics& K = ports_.cell.K;
+  if (K.fx > 0 && K.width == pf.frame.K.width && K.height == pf.frame.K.height) pf.frame.K = K;
   pf.X_WC = ports_.X_WF() * ports_.cell.X_FC;
   if (ports_.observer) ports_.observer->OnFrame(step, pf);
   return pf;

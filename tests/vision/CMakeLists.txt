@@ -5,7 +5,7 @@ target_include_directories(kittwin_vision_synthetic PUBLIC ${CMAKE_CURRENT_SOURC
 target_link_libraries(kittwin_vision_synthetic PUBLIC kittwin_vision PkgConfig::POLYCLIPPING)
 
 foreach(t camera_geometry range_filter edge_detector contour_finder contour_analysis pca hungarian
-          matcher icp debug_sink debug_draw)
+          matcher icp debug_sink debug_draw board_calibration)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}_test.cc)
     kittwin_add_test(vision_${t}_test SOURCES ${t}_test.cc
                      DEPS kittwin_vision kittwin_vision_synthetic LABELS unit)
