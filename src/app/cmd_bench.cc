@@ -10,6 +10,7 @@
 #include "common/error.h"
 
 #ifdef KITTWIN_HAVE_SIM_BENCH
+#include "bench/calibration_file.h"
 #include "bench/cell_from_scene.h"
 #include "bench/scene_check.h"
 #include "bench/sim_runner.h"
@@ -29,6 +30,10 @@ RunFn SetupBench(CLI::App& app) {
     scene::Scene s = scene::LoadScene(cli->scene, lo);
     bench::CheckOverridesAreRead(s, cli->strategy, cli->set);
     bench::ApplyOverrides(s, cli->set);
+    if (!cli->calibration.empty()) {  // checked here, so a bad file names the option
+      bench::ReadCalibration(cli->calibration, s, "--calibration");
+      s.camera.calibration_file = cli->calibration;
+    }
     const uint64_t seed = cli->seed.value_or(s.seed);
     const int iterations = cli->iterations.value_or(s.iterations > 1 ? s.iterations : 50);
     const bench::RunInfo info =

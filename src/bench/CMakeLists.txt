@@ -15,7 +15,7 @@ if(TARGET kittwin_sim AND TARGET kittwin_task AND TARGET kittwin_scene
    AND EXISTS ${PROJECT_SOURCE_DIR}/src/sim/sim_camera.cc)
   list(APPEND KITTWIN_BENCH_SOURCES cell_from_scene.cc scene_check.cc timed_ports.cc
        iteration_pictures.cc iteration_scorer.cc outside_video.cc sim_runner.cc real_runner.cc
-       part_generator.cc part_families.cc sim_suite.cc)
+       part_generator.cc part_families.cc sim_suite.cc calibration_file.cc calibrate_run.cc)
   list(APPEND KITTWIN_BENCH_DEPS kittwin_sim kittwin_task kittwin_scene kittwin_vision
        kittwin_render kittwin_geometry kittwin_robot kittwin_mesh_io)
 endif()

@@ -47,6 +47,9 @@ void AddBenchOptions(CLI::App& app, BenchCli& cli, const std::vector<std::string
   app.add_option("--pictures", cli.pictures, "Save pictures of the first N iterations")
       ->check(CLI::Range(0, 1000000));
   app.add_option("--set", cli.set, "Override a scene parameter: section.key=value (repeatable)");
+  app.add_option("--calibration", cli.calibration,
+                 "Calibration file (kittwin calibrate) the task uses instead of the scene's "
+                 "camera.calibration_file or nominal camera");
 }
 
 BenchOptions MakeBenchOptions(const BenchCli& cli, const RunInfo& info, const std::string& command) {
@@ -72,6 +75,10 @@ BenchOptions MakeBenchOptions(const BenchCli& cli, const RunInfo& info, const st
   for (const auto& s : cli.set) {
     o.worker_args.push_back("--set");
     o.worker_args.push_back(s);
+  }
+  if (!cli.calibration.empty()) {
+    o.worker_args.push_back("--calibration");
+    o.worker_args.push_back(cli.calibration);
   }
   return o;
 }

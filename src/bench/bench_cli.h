@@ -24,6 +24,7 @@ struct BenchCli {
   std::string progress = "auto";
   int pictures = 1;
   std::vector<std::string> set;      // strategy/vision/planning overrides "section.key=value"
+  std::string calibration;           // a `kittwin calibrate` file the task uses (empty: none)
 };
 
 /// A seed as given on the command line: a non-negative decimal integer below 2^64, as the scene

@@ -1,5 +1,6 @@
 #include "bench/cell_from_scene.h"
 
+#include "bench/calibration_file.h"
 #include "common/error.h"
 #include "robot/gripper_kinematics.h"
 #ifdef KITTWIN_HAVE_REAL
@@ -19,6 +20,12 @@ task::CellDescription CellFromScene(const scene::Scene& s) {
   c.X_FC = s.camera.X_FC;
   c.X_FT = robot::ToolPointInFlange();
   c.K = s.camera.K;
+  if (!s.camera.calibration_file.empty()) {  // the task's camera is the calibrated one
+    const CameraCalibration cal =
+        ReadCalibration(s.camera.calibration_file, s, "camera.calibration_file");
+    c.X_FC = cal.X_FC;
+    c.K = cal.K;
+  }
   c.expected_gap_m = s.box.clearance_m / 2;
   c.arm_urdf = s.arm_urdf;
   c.gripper_urdf = s.gripper_urdf;

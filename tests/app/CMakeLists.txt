@@ -18,3 +18,7 @@ if(TARGET kittwin_serve AND TARGET kittwin_replay AND EXISTS ${PROJECT_SOURCE_DI
                    LABELS integration)
   add_dependencies(cmd_hw_test kittwin)
 endif()
+if(TARGET kittwin AND EXISTS ${PROJECT_SOURCE_DIR}/src/app/cmd_calibrate.cc)
+  kittwin_add_test(cmd_calibrate_test SOURCES cmd_calibrate_test.cc cli_case.cc DEPS kittwin_common)
+  add_dependencies(cmd_calibrate_test kittwin)
+endif()

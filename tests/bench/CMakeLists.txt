@@ -36,3 +36,8 @@ endif()
 if(TARGET kittwin_sim)  # the generator is built with the simulated cell's sources
   kittwin_add_test(part_generator_test SOURCES part_generator_test.cc DEPS kittwin_bench)
 endif()
+if("calibrate_run.cc" IN_LIST KITTWIN_BENCH_SOURCES OR EXISTS ${PROJECT_SOURCE_DIR}/src/bench/calibrate_run.cc)
+  kittwin_add_test(calibrate_run_test SOURCES calibrate_run_test.cc DEPS kittwin_bench
+                   LABELS integration)
+  kittwin_add_test(calibration_file_test SOURCES calibration_file_test.cc DEPS kittwin_bench)
+endif()
