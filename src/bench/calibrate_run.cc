@@ -39,10 +39,10 @@ std::string Report(const scene::Scene& scene, uint64_t seed, const task::Calibra
   std::ostringstream s;
   s << std::fixed << std::setprecision(3);
   s << "# Camera calibration: " << scene.name << " (seed " << seed << ")\n\n"
-    << "Views planned " << run.X_WC_planned.size() << ", used " << run.views.size()
-    << " (no plan " << run.plan_failures << ", arm stopped " << run.arm_failures
-    << ", board not wholly seen " << run.not_found << "; left out by the fit "
-    << run.views.size() - run.result.used.size() << ").\n\n"
+    << "Views planned " << run.X_WC_planned.size() << ", the whole board seen in "
+    << run.views.size() << " (no plan " << run.plan_failures << ", arm stopped "
+    << run.arm_failures << ", board not wholly seen " << run.not_found << "), used by the fit "
+    << run.result.used.size() << " (a view over 3x the median reprojection error is left out).\n\n"
     << "| residual | value |\n|---|---|\n"
     << "| reprojection RMS | " << c.reprojection_rms_px << " px |\n"
     << "| hand-eye consistency (plate in the base, RMS over views) | " << c.hand_eye_rms_mm

@@ -181,7 +181,8 @@ IterationOutcome RealIterationRunner::Run(int iteration, const std::filesystem::
   Recorder recorder(scene_, options_, sink, iteration);
   OverviewKeeper perception(vision, recorder.objects);
   task::CellDescription desc = CellFromScene(scene_);
-  if (options_.X_FC) desc.X_FC = *options_.X_FC;
+  // A calibration file (camera.calibration_file) outranks hardware.hand_eye.
+  if (options_.X_FC && scene_.camera.calibration_file.empty()) desc.X_FC = *options_.X_FC;
   task::PlanningMotion motion(desc);
   const task::StrategyParams params =
       task::StrategyParams::FromParamSet(options_.strategy, scene_.strategy);
