@@ -7,6 +7,7 @@
 #include "bench/cell_from_scene.h"
 #include "common/error.h"
 #include "common/file_io.h"
+#include "common/units.h"
 #include "scene/layout.h"
 #include "sim/calibration_plate.h"
 #include "sim/cell_errors.h"
@@ -18,7 +19,6 @@ namespace kittwin::bench {
 namespace fs = std::filesystem;
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 
 CameraCalibration FileContents(const scene::Scene& scene, const task::CalibrationRun& run) {
   const vision::BoardCalibration& r = run.result;

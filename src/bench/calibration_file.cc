@@ -5,12 +5,12 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "common/units.h"
 #include "scene/yaml_reader.h"
 
 namespace kittwin::bench {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 
 std::string Triple(const Eigen::Vector3d& v, double scale, int digits) {
   std::ostringstream s;

@@ -3,10 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/units.h"
+
 namespace kittwin::robot {
-namespace {
-constexpr double kDeg = 3.141592653589793 / 180.0;
-}
 
 std::vector<std::pair<std::string, double>> GripperJoints::Named() const {
   std::vector<std::pair<std::string, double>> out;

@@ -4,11 +4,11 @@
 #include <cmath>
 
 #include "common/error.h"
+#include "common/units.h"
 
 namespace kittwin::scene {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 
 // The plate's corners in W (x, y).
 std::vector<Eigen::Vector2d> PlateCorners(const CalibrationPlateSpec& p) {

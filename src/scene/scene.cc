@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "common/units.h"
 #include "geometry/polygon_ops.h"
 #include "scene/calibration_section.h"
 #include "scene/kitting_box.h"
@@ -15,7 +16,6 @@
 namespace kittwin::scene {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 
 Pose ReadPose(const YamlReader& r, const std::string& xyz_key, const std::string& rpy_key,
               double reach_m) {

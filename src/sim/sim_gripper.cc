@@ -4,12 +4,12 @@
 #include <cmath>
 
 #include "common/error.h"
+#include "common/units.h"
 #include "robot/gripper_kinematics.h"
 
 namespace kittwin::sim {
 
 namespace {
-constexpr double kDeg = M_PI / 180.0;
 // The no-contact table's rate of the phalanx that closes first, per count (rad).
 constexpr double kProximalRate = (70.0 / 148.0) * kDeg;
 constexpr double kMiddleRate = 0.9 * kDeg;

@@ -82,7 +82,9 @@ TEST(PartGenerator, EveryFamilyGivesPartsThatLoadPassTheChecksAndKeepTheRanges) 
     for (size_t i = 0; i < parts.size(); ++i) {
       const scene::PartSpec& p = parts[i];
       EXPECT_EQ(p.family, set.parts[i].spec.family);
-      if (family != "mixed") EXPECT_EQ(p.family, family);
+      if (family != "mixed") {
+        EXPECT_EQ(p.family, family);
+      }
       EXPECT_EQ(CheckPart(p, Limits()), "") << p.name;
       const double across = geometry::Bounds(p.footprint).sizes().maxCoeff();
       EXPECT_GE(across, 0.025 - 1e-9) << p.name;
