@@ -19,12 +19,6 @@ std::string Triple(const Eigen::Vector3d& v, double scale, int digits) {
   return s.str();
 }
 
-Pose ReadXyzRpy(const scene::YamlReader& r, const char* xyz, const char* rpy, double reach_m) {
-  const std::vector<double> t = r.Doubles(xyz, 3, -reach_m, reach_m);
-  const std::vector<double> a = r.Doubles(rpy, 3, -360.0, 360.0);
-  return PoseFromXyzRpy(t[0], t[1], t[2], a[0] * kDeg, a[1] * kDeg, a[2] * kDeg);
-}
-
 }  // namespace
 
 std::string CalibrationYaml(const CameraCalibration& c) {
@@ -76,7 +70,7 @@ CameraCalibration ReadCalibration(const std::filesystem::path& path, const scene
   }
   {
     const scene::YamlReader m = root.Map("mount");
-    c.X_FC = ReadXyzRpy(m, "xyz_m", "rpy_deg", 1.0);
+    c.X_FC = m.XyzRpy("xyz_m", "rpy_deg", 1.0);
     if ((c.X_FC.translation() - cam.X_FC.translation()).norm() > 0.05)
       m.Fail("xyz_m", "is more than 50 mm from the scene's camera.mount_xyz_m");
     if (AngleBetween(c.X_FC.linear(), cam.X_FC.linear()) > 10 * kDeg)
@@ -95,7 +89,7 @@ CameraCalibration ReadCalibration(const std::filesystem::path& path, const scene
   for (size_t i = 0; i < poses.size(); ++i) {
     const scene::YamlReader p = poses.Element(i);
     if (!p.node().IsMap()) p.FailHere("is not a map of xyz_m and rpy_deg");
-    c.X_BF_used.push_back(ReadXyzRpy(p, "xyz_m", "rpy_deg", 5.0));
+    c.X_BF_used.push_back(p.XyzRpy("xyz_m", "rpy_deg", 5.0));
     p.RejectUnknown();
   }
   root.RejectUnknown();

@@ -17,13 +17,6 @@ namespace kittwin::scene {
 namespace {
 
 
-Pose ReadPose(const YamlReader& r, const std::string& xyz_key, const std::string& rpy_key,
-              double reach_m) {
-  const std::vector<double> xyz = r.Doubles(xyz_key, 3, -reach_m, reach_m);
-  const std::vector<double> rpy = r.Doubles(rpy_key, 3, -360.0, 360.0);
-  return PoseFromXyzRpy(xyz[0], xyz[1], xyz[2], rpy[0] * kDeg, rpy[1] * kDeg, rpy[2] * kDeg);
-}
-
 Area ReadArea(const YamlReader& r) {
   Area a;
   const std::vector<double> x = r.Doubles("x_m", 2, -5.0, 5.0);
@@ -106,7 +99,7 @@ Scene LoadScene(const std::filesystem::path& path, const LoadOptions& options) {
       s.arm_urdf = robot.PathValue("arm_urdf");
       s.gripper_urdf = robot.PathValue("gripper_urdf");
     }
-    s.X_WR = ReadPose(robot, "base_xyz_m", "base_rpy_deg", 5.0);
+    s.X_WR = robot.XyzRpy("base_xyz_m", "base_rpy_deg", 5.0);
     robot.RejectUnknown();
   }
   {
@@ -169,7 +162,7 @@ Scene LoadScene(const std::filesystem::path& path, const LoadOptions& options) {
     cam.K.fy = c.Double("fy_px", 10.0, 1e5);
     cam.K.cx = c.Double("cx_px", 0.0, cam.K.width);
     cam.K.cy = c.Double("cy_px", 0.0, cam.K.height);
-    cam.X_FC = ReadPose(c, "mount_xyz_m", "mount_rpy_deg", 1.0);
+    cam.X_FC = c.XyzRpy("mount_xyz_m", "mount_rpy_deg", 1.0);
     cam.min_range_m = c.Double("min_range_m", 0.05, 20.0);
     cam.max_range_m = c.Double("max_range_m", 0.05, 20.0);
     if (!(cam.max_range_m > cam.min_range_m))

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "common/units.h"
 
 namespace kittwin::scene {
 
@@ -300,6 +301,13 @@ std::vector<double> YamlReader::Doubles(const std::string& key, size_t n, double
   for (size_t i = 0; i < n; ++i)
     out.push_back(ParseDouble(seq[i], KeyPath(key) + "[" + std::to_string(i) + "]", lo, hi));
   return out;
+}
+
+Pose YamlReader::XyzRpy(const std::string& xyz_key, const std::string& rpy_key,
+                        double reach_m) const {
+  const std::vector<double> xyz = Doubles(xyz_key, 3, -reach_m, reach_m);
+  const std::vector<double> rpy = Doubles(rpy_key, 3, -360.0, 360.0);
+  return PoseFromXyzRpy(xyz[0], xyz[1], xyz[2], rpy[0] * kDeg, rpy[1] * kDeg, rpy[2] * kDeg);
 }
 
 std::vector<Eigen::Vector2d> YamlReader::PointsOfNode(const YAML::Node& seq,

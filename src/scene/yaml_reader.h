@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "common/params.h"
+#include "common/pose.h"
 
 namespace kittwin::scene {
 
@@ -58,6 +59,9 @@ class YamlReader {
   std::string Choice(const std::string& key, const std::vector<std::string>& allowed) const;
   /// A sequence of exactly n numbers, each in [lo, hi].
   std::vector<double> Doubles(const std::string& key, size_t n, double lo, double hi) const;
+  /// A pose from a position key (3 numbers within +-reach_m) and a roll-pitch-yaw key (3 angles
+  /// in degrees within +-360), as PoseFromXyzRpy.
+  Pose XyzRpy(const std::string& xyz_key, const std::string& rpy_key, double reach_m) const;
   /// A sequence of [x, y] pairs, each coordinate in [lo, hi].
   std::vector<Eigen::Vector2d> Points(const std::string& key, double lo, double hi) const;
   /// This node itself as a list of [x, y] pairs (for lists of lists, via Element()).
