@@ -1,4 +1,5 @@
 #include "bench/progress.h"
+#include "common/elapsed.h"
 
 #include <unistd.h>
 
@@ -20,7 +21,7 @@ ProgressDisplay::ProgressDisplay(Style style, int total_iterations, int attempts
 ProgressDisplay::~ProgressDisplay() { Finish(); }
 
 double ProgressDisplay::Elapsed() const {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  return SecondsSince(start_);
 }
 
 std::string ProgressDisplay::FormatDuration(double seconds) {

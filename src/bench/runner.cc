@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "bench/progress.h"
+#include "common/elapsed.h"
 #include "common/error.h"
 #include "common/file_io.h"
 #include "common/log.h"
@@ -168,10 +169,6 @@ void CopyPictures(const RunLog& log, const fs::path& from, const fs::path& to) {
   }
 }
 
-double Seconds(std::chrono::steady_clock::time_point since) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
-}
-
 ProgressDisplay::Style StyleFor(ProgressMode mode) {
   switch (mode) {
     case ProgressMode::kBar:
@@ -245,7 +242,7 @@ IterationRecord RunIteration(const BenchOptions& o, IterationRunner& runner, Run
     sink.Record(a);
   }
   rec.attempts = static_cast<int>(sink.recorded().size());
-  rec.wall_s = Seconds(t0);
+  rec.wall_s = SecondsSince(t0);
   writer.Append(rec);
   return rec;
 }
@@ -280,7 +277,7 @@ int RunSerial(const BenchOptions& o, IterationRunner& runner, const RunLog& done
   progress.Finish();
   if (interrupted) return kExitInterrupted;
   const RunLog log = ReadRunLog(log_path);
-  WriteResults(o.out_dir, o.info, log, {Seconds(start), 1});
+  WriteResults(o.out_dir, o.info, log, {SecondsSince(start), 1});
   return 0;
 }
 
@@ -399,7 +396,7 @@ int RunParallel(const BenchOptions& o, const RunLog& done,
   }
   all = Filter(all, o.shard, o.info.iterations);
   WriteRunLog(o.out_dir / "attempts.jsonl", all);
-  WriteResults(o.out_dir, o.info, all, {Seconds(start), J});
+  WriteResults(o.out_dir, o.info, all, {SecondsSince(start), J});
   return rc;
 }
 

@@ -9,6 +9,7 @@
 #include "bench/outside_video.h"
 #include "bench/scene_check.h"
 #include "bench/timed_ports.h"
+#include "common/elapsed.h"
 #include "common/log.h"
 #include "render/renderer.h"
 #include "robot/urdf_loader.h"
@@ -39,10 +40,6 @@ RunInfo RunInfoForScene(const scene::Scene& scene, const std::string& scene_arg,
 }
 
 namespace {
-
-double Since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 // The cell without the robot: the placed-box picture leaves the arm out.
 std::vector<render::PosedMesh> CellWithoutRobot(const physics::World& world) {
@@ -141,7 +138,7 @@ IterationOutcome SimIterationRunner::Run(int iteration, const fs::path& run_dir,
   };
   auto attempt_t0 = Clock::now();
   scorer.wall_of_attempt = [&] {
-    const double w = Since(attempt_t0);
+    const double w = SecondsSince(attempt_t0);
     attempt_t0 = Clock::now();
     return w;
   };
@@ -157,7 +154,7 @@ IterationOutcome SimIterationRunner::Run(int iteration, const fs::path& run_dir,
 
   IterationOutcome out;
   out.sim_s = cell.world().time_s();
-  const double wall = Since(t_start);
+  const double wall = SecondsSince(t_start);
   out.timing_s = {{"render", times.render},
                   {"vision", times.vision},
                   {"planning", times.planning},

@@ -8,10 +8,6 @@ void SteadyClock::Sleep(double seconds) {
   if (seconds > 0) std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
 }
 
-double SecondsSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 double SteadyClock::Now() const { return SecondsSince(start_); }
 
 }  // namespace kittwin::real

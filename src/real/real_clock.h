@@ -4,12 +4,10 @@
 
 #include <chrono>
 
+#include "common/elapsed.h"
 #include "hw/rgbd_camera.h"
 
 namespace kittwin::real {
-
-/// Seconds of the steady clock since t0 (the real backend's timeouts).
-double SecondsSince(std::chrono::steady_clock::time_point t0);
 
 class SteadyClock : public hw::Clock {
  public:
